@@ -1,0 +1,2 @@
+<class_libraries>
+</class_libraries>

@@ -1,0 +1,4 @@
+# Corners of every fiducial seen in one image.
+Header header
+int32 image_seq
+Fiducial[] fiducials

@@ -1,0 +1,4 @@
+# Everything a renderer needs to draw the world at header.stamp (sim time).
+Header header
+RobotState[] robots
+MarkerPlate[] plates

@@ -1,0 +1,1 @@
+"""leader_follower: one robot follows another by sight (ROS 1)."""
