@@ -1,7 +1,9 @@
 # A flat ArUco marker plate attached to a frame of a robot.
 string name               # unique object name, e.g. leader_marker_front
 string parent_frame       # frame it is fixed to, e.g. leader_tf/base_footprint
-geometry_msgs/Pose offset # plate centre in parent_frame; plate z axis = out of the marker face
+# Plate centre and orientation in parent_frame. Plate frame as OpenCV's marker frame:
+# z out of the marker face, y towards the marker's top edge, x to its right.
+geometry_msgs/Pose offset
 int32 dictionary          # OpenCV predefined dictionary number (0 = DICT_4X4_50)
 int32 marker_id
 float64 size              # side of the black marker square, m
