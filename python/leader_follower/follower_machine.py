@@ -1,0 +1,187 @@
+"""The follower's state machine (the seed's Algorithm 3), with the course's failures fixed.
+
+detect_follow: a fresh detection puts a goal on the line of sight, following_distance short
+  of the leader; no new goal for a small displacement; too close: stop, closer: back off.
+rotate_search: the marker is lost; turn in place (<= 1.82 rad/s) for up to search_angle.
+explore: drive to the leader's current goal (/leader_goal) while still looking.
+stopped: the tour ended and the follower caught up (or searched the last room in vain).
+A fresh detection returns to detect_follow from any mode at once. step() never blocks:
+time comes in with the inputs, so a unit test drives it with a fake clock.
+"""
+import math
+
+from leader_follower import goal_geometry as geo
+from leader_follower.follower_types import (
+    DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
+    STOPPED, CancelGoal, Exit, ModeChange, Note, SendGoal, Velocity)
+from leader_follower.freshness import detection_age, is_fresh
+from leader_follower.transforms import normalize_angle, yaw_of
+
+
+class FollowerMachine:
+    def __init__(self, params, start_time):
+        self.params = params.validate()
+        self.mode = DETECT_FOLLOW
+        self.reason = 'starting: waiting up to %.1f s for the marker' % params.startup_grace
+        self.start_time = start_time
+        self.last_leader = None       # last leader pose seen fresh
+        self.last_goal = None         # last goal sent (follow or explore)
+        self.last_goal_time = None
+        self.last_room = None         # last room of the tour, kept after the end
+        self.searched_last_room = False
+        self._search = None           # (start time, turned angle, previous yaw, direction)
+        self._out = []
+
+    def step(self, inputs):
+        """Commands for this tick (a list of follower_types namedtuples)."""
+        self._out = []
+        if self.mode == STOPPED:
+            return self._out
+        goal = inputs.leader_goal
+        if goal is not None and not goal.ended:
+            self.last_room = goal
+        ended = inputs.mission_ended or (goal is not None and goal.ended)
+        p = self.params
+        if inputs.leader is not None and is_fresh(inputs.detection_stamp, inputs.now, p.freshness):
+            self._seen(inputs, ended)
+        elif self.mode == DETECT_FOLLOW:
+            self._lost(inputs)
+        elif self.mode == ROTATE_SEARCH:
+            self._rotate(inputs, ended)
+        elif self.mode == EXPLORE:
+            self._explore(inputs, ended)
+        return self._out
+
+    def _enter(self, mode, reason):
+        self._out.append(ModeChange(mode, self.mode, reason))
+        self.mode, self.reason = mode, reason
+
+    def _send(self, pose, now, reason):
+        self._out.append(SendGoal(pose, reason))
+        self.last_goal, self.last_goal_time = pose, now
+
+    def _cancel(self, nav, reason):
+        if nav == NAV_ACTIVE:
+            self._out.append(CancelGoal(reason))
+        self.last_goal = None
+
+    def _seen(self, inputs, ended):
+        leader, follower = inputs.leader, inputs.follower
+        self.last_leader = leader
+        if self.mode != DETECT_FOLLOW:
+            age = detection_age(inputs.detection_stamp, inputs.now)
+            if self.mode == ROTATE_SEARCH:
+                self._out.append(Velocity(0.0, 0.0))
+            else:
+                self._cancel(inputs.nav, 'marker seen again')
+            self._enter(DETECT_FOLLOW, 'marker seen (image %.2f s old) during %s'
+                        % (age, self.mode))
+        if follower is None:
+            return
+        gap = geo.distance(follower, leader)
+        if ended and gap <= self.params.catch_up_distance:
+            self._stop(inputs.nav, "the leader's tour has ended and the follower caught up "
+                       "with it (%.2f m apart)" % gap)
+            return
+        self._follow(inputs, gap)
+
+    def _follow(self, inputs, gap):
+        p, follower, leader = self.params, inputs.follower, inputs.leader
+        if gap < p.stop_distance:
+            self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
+            backing = gap < p.backoff_distance
+            self._out.append(Velocity(-p.backoff_speed if backing else 0.0, 0.0))
+            return
+        if gap <= p.following_distance + p.goal_displacement:
+            return
+        goal = geo.follow_goal(follower, leader, p.following_distance, p.goal_heading)
+        if goal is None or geo.distance(goal, follower) < p.goal_displacement:
+            return
+        if self.last_goal is not None and self.last_goal_time is not None:
+            if inputs.now - self.last_goal_time < p.min_goal_interval:
+                return
+            moved = geo.distance(goal, self.last_goal) >= p.goal_displacement or \
+                geo.heading_difference(goal, self.last_goal) >= p.goal_heading_change
+            if not moved and inputs.nav in (NAV_ACTIVE, NAV_SUCCEEDED):
+                return
+        self._send(goal, inputs.now, 'leader at (%.2f, %.2f), %.2f m away'
+                   % (leader.x, leader.y, gap))
+
+    def _lost(self, inputs):
+        p = self.params
+        if self.last_leader is None and inputs.now - self.start_time < p.startup_grace:
+            return
+        if p.finish_goal_when_lost and inputs.nav == NAV_ACTIVE and self.last_goal is not None:
+            return
+        age = detection_age(inputs.detection_stamp, inputs.now)
+        why = 'no marker seen yet' if age is None else \
+            'marker lost: latest image %.2f s old > %.2f s' % (age, p.freshness)
+        self._start_search(inputs, why)
+
+    def _start_search(self, inputs, reason):
+        self._cancel(inputs.nav, reason)
+        direction = 1.0
+        if self.last_leader is not None and inputs.follower is not None:
+            f, seen = inputs.follower, self.last_leader
+            bearing = math.atan2(seen.y - f.y, seen.x - f.x)
+            direction = -1.0 if normalize_angle(bearing - f.yaw) < 0 else 1.0
+        yaw = inputs.follower.yaw if inputs.follower is not None else None
+        self._search = [inputs.now, 0.0, yaw, direction]
+        self._enter(ROTATE_SEARCH, reason)
+        self._out.append(Velocity(0.0, direction * self.params.search_speed))
+
+    def _rotate(self, inputs, ended):
+        p = self.params
+        start, turned, previous, direction = self._search
+        if inputs.follower is not None:
+            if previous is not None:
+                turned += abs(normalize_angle(inputs.follower.yaw - previous))
+            previous = inputs.follower.yaw
+        self._search = [start, turned, previous, direction]
+        time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
+        timed_out = inputs.now - start >= time_limit
+        if turned < p.search_angle and not timed_out:
+            self._out.append(Velocity(0.0, direction * p.search_speed))
+            return
+        self._out.append(Velocity(0.0, 0.0))
+        how = 'turned %.2f rad' % turned if not timed_out else \
+            'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
+        if ended and (self.searched_last_room or self.last_room is None):
+            self._stop(inputs.nav, "the leader's tour has ended; the follower %s at the last "
+                       "room without seeing the marker" % how)
+            return
+        target = self._explore_target()
+        if target is None:
+            self._out.append(Note('no marker after a full turn and no /leader_goal yet: '
+                                  'searching again'))
+            self._search = [inputs.now, 0.0, previous, direction]
+            return
+        self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
+                    % (how, self.last_room.room))
+        self._send(target, inputs.now, 'explore to room %s' % self.last_room.room)
+
+    def _explore_target(self):
+        if self.last_room is None:
+            return None
+        x, y, _, qx, qy, qz, qw = self.last_room.pose
+        return geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
+
+    def _explore(self, inputs, ended):
+        target = self._explore_target()
+        if target is not None and self.last_goal is not None and \
+                geo.distance(target, self.last_goal) > 1e-3:
+            self._send(target, inputs.now, "the leader's goal changed to room %s"
+                       % self.last_room.room)
+            return
+        if inputs.nav == NAV_SUCCEEDED:
+            self.searched_last_room = ended
+            self._start_search(inputs, 'reached room %s without seeing the marker'
+                               % self.last_room.room)
+        elif inputs.nav in (NAV_FAILED, NAV_IDLE):
+            self._start_search(inputs, 'explore goal to room %s failed' % self.last_room.room)
+
+    def _stop(self, nav, reason):
+        self._cancel(nav, reason)
+        self._out.append(Velocity(0.0, 0.0))
+        self._enter(STOPPED, reason)
+        self._out.append(Exit('follower: %s; stopping' % reason))

@@ -1,0 +1,235 @@
+"""Every transition of the follower's state machine, driven with a fake clock."""
+import math
+
+import pytest
+
+from leader_follower.follower_machine import FollowerMachine
+from leader_follower.follower_types import (
+    DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
+    STOPPED, CancelGoal, Exit, FollowerParams, Inputs, ModeChange, Note, SendGoal, Velocity)
+from leader_follower.goal_geometry import Pose2D
+from leader_follower.leader_goal import parse_leader_goal
+
+KITCHEN = parse_leader_goal(['kitchen', [3.0, -3.5, 0, 0, 0, 0, 1]])
+BEDROOM = parse_leader_goal(['bedroom', [-6.0, -0.3, 0, 0, 0, 1, 0]])
+END = parse_leader_goal(['end', []])
+
+
+def of(commands, kind):
+    return [c for c in commands if isinstance(c, kind)]
+
+
+class Run:
+    """Feeds the machine and plays move_base: a sent goal is active until told otherwise."""
+
+    def __init__(self, **params):
+        self.machine = FollowerMachine(FollowerParams(**params), start_time=0.0)
+        self.nav = NAV_IDLE
+        self.follower = Pose2D(0.0, 0.0, 0.0)
+
+    def step(self, now, leader=None, age=0.05, goal=KITCHEN, ended=False):
+        stamp = None if leader is None else now - age
+        out = self.machine.step(Inputs(now, self.follower, leader, stamp, goal, ended, self.nav))
+        if of(out, CancelGoal):
+            self.nav = NAV_IDLE
+        if of(out, SendGoal):
+            self.nav = NAV_ACTIVE
+        return out
+
+
+def test_follow_goal_on_line_of_sight_then_no_new_goal_for_small_moves():
+    run = Run()
+    out = run.step(1.0, Pose2D(3.0, 0.0, 0.2))
+    goal = of(out, SendGoal)[0].pose
+    assert (goal.x, goal.y, goal.yaw) == pytest.approx((2.2, 0.0, 0.2))
+    assert run.machine.mode == DETECT_FOLLOW
+    assert not of(run.step(2.0, Pose2D(3.1, 0.05, 0.25)), SendGoal)
+    moved = of(run.step(3.0, Pose2D(3.5, 0.0, 0.2)), SendGoal)
+    assert moved and moved[0].pose.x == pytest.approx(2.7)
+
+
+def test_no_goal_within_following_distance_and_rate_limited():
+    run = Run()
+    assert not run.step(1.0, Pose2D(0.9, 0.0, 0.0))
+    run.step(2.0, Pose2D(3.0, 0, 0))
+    assert not of(run.step(2.2, Pose2D(4.0, 0, 0)), SendGoal)  # < min_goal_interval
+    assert of(run.step(2.6, Pose2D(4.0, 0, 0)), SendGoal)
+
+
+def test_heading_change_alone_sends_a_new_goal():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    out = run.step(2.0, Pose2D(3.0, 0.0, 0.6))
+    assert of(out, SendGoal)[0].pose.yaw == pytest.approx(0.6)
+
+
+def test_failed_goal_is_sent_again():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    run.nav = NAV_FAILED
+    assert of(run.step(2.0, Pose2D(3.0, 0.0, 0.0)), SendGoal)
+
+
+def test_too_close_stops_and_closer_backs_off():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    out = run.step(2.0, Pose2D(0.45, 0.0, 0.0))
+    assert of(out, CancelGoal) and of(out, Velocity) == [Velocity(0.0, 0.0)]
+    out = run.step(3.0, Pose2D(0.3, 0.0, 0.0))
+    assert of(out, Velocity) == [Velocity(-0.05, 0.0)]
+    assert run.machine.mode == DETECT_FOLLOW
+
+
+def test_stale_detection_counts_as_lost_and_search_turns_within_limits():
+    run = Run(finish_goal_when_lost=False)
+    run.step(1.0, Pose2D(3.0, 1.0, 0.0))
+    out = run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=0.31)
+    change = of(out, ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'latest image 0.31 s old > 0.30 s' in change.reason
+    assert of(out, CancelGoal)
+    turn = of(out, Velocity)[0]
+    assert turn.linear == 0 and 0 < turn.angular <= 1.82  # leader was to the left: turn left
+
+
+def test_fresh_enough_detection_is_followed():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    run.nav = NAV_SUCCEEDED
+    assert not of(run.step(2.0, Pose2D(3.0, 0.0, 0.0), age=0.29), ModeChange)
+
+
+def test_lost_while_driving_finishes_the_goal_first():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    assert not run.step(2.0)
+    run.nav = NAV_SUCCEEDED
+    assert of(run.step(3.0), ModeChange)[0].mode == ROTATE_SEARCH
+
+
+def test_startup_grace_then_search_direction_right_when_leader_was_right():
+    run = Run()
+    assert not run.step(1.0)
+    out = run.step(3.5)
+    assert of(out, ModeChange)[0].reason == 'no marker seen yet'
+    run = Run(finish_goal_when_lost=False)
+    run.step(1.0, Pose2D(3.0, -1.0, 0.0))
+    assert of(run.step(2.0), Velocity)[0].angular < 0
+
+
+def rotate_full_turn(run, start, speed=0.9, dt=0.1, **kwargs):
+    """Turn the fake follower as commanded until rotate&search ends; returns the commands."""
+    now, out = start, []
+    for _ in range(200):
+        now += dt
+        run.follower = Pose2D(run.follower.x, run.follower.y,
+                              math.remainder(run.follower.yaw + speed * dt, 2 * math.pi))
+        out = run.step(now, **kwargs)
+        if run.machine.mode != ROTATE_SEARCH:
+            return now, out
+    raise AssertionError('rotate&search never ended')
+
+
+def test_full_turn_then_explore_to_leader_goal_then_reacquire():
+    run = Run()
+    run.step(3.5)
+    assert run.machine.mode == ROTATE_SEARCH
+    now, out = rotate_full_turn(run, 3.5)
+    assert now - 3.5 == pytest.approx(2 * math.pi / 0.9, abs=0.15)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'room kitchen' in change.reason
+    goal = of(out, SendGoal)[0].pose
+    assert (goal.x, goal.y, goal.yaw) == pytest.approx((3.0, -3.5, 0.0))
+    # the leader moves on: explore follows its new goal
+    out = run.step(now + 1, goal=BEDROOM)
+    assert of(out, SendGoal)[0].pose.x == pytest.approx(-6.0)
+    # re-acquisition during explore: at once, explore goal cancelled
+    out = run.step(now + 1.2, Pose2D(2.0, 0.0, 0.0), goal=BEDROOM)
+    assert of(out, CancelGoal)
+    change = of(out, ModeChange)[0]
+    assert change.mode == DETECT_FOLLOW and change.previous == EXPLORE
+
+
+def test_reacquire_during_rotation_stops_turning():
+    run = Run()
+    run.step(3.5)
+    out = run.step(4.0, Pose2D(2.0, 0.0, 0.0))
+    assert Velocity(0.0, 0.0) in out and of(out, ModeChange)[0].mode == DETECT_FOLLOW
+    assert of(out, SendGoal)
+
+
+def test_search_without_leader_goal_searches_again():
+    run = Run()
+    run.step(3.5, goal=None)
+    notes = []
+    for i in range(1, 120):
+        run.follower = Pose2D(0, 0, math.remainder(i * 0.18, 2 * math.pi))
+        out = run.step(3.5 + i * 0.2, goal=None)
+        notes += of(out, Note)
+    assert run.machine.mode == ROTATE_SEARCH
+    assert len(notes) >= 2 and 'no /leader_goal yet' in notes[0].text
+    assert of(out, Velocity)[0].angular > 0
+
+
+def test_robot_that_cannot_turn_still_ends_the_search_on_time():
+    run = Run()
+    run.step(3.5)
+    out = run.step(3.5 + 2 * 2 * math.pi / 0.9 + 2.1)
+    assert 'turned only 0.00 rad' in of(out, ModeChange)[0].reason
+
+
+def test_explore_goal_reached_then_search_again():
+    run = Run()
+    run.step(3.5)
+    now, _ = rotate_full_turn(run, 3.5)
+    run.nav = NAV_SUCCEEDED
+    out = run.step(now + 5)
+    assert of(out, ModeChange)[0].mode == ROTATE_SEARCH
+    run.nav = NAV_FAILED
+    now, _ = rotate_full_turn(run, now + 5)
+    assert run.machine.mode == EXPLORE
+
+
+def test_stop_when_tour_ended_and_caught_up():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    assert run.machine.mode == DETECT_FOLLOW
+    out = run.step(2.0, Pose2D(2.5, 0.0, 0.0), goal=END)
+    assert not of(out, Exit)  # ended but 2.5 m away: keep following
+    out = run.step(3.0, Pose2D(1.1, 0.0, 0.0), goal=END)
+    assert of(out, ModeChange)[0].mode == STOPPED
+    assert "tour has ended and the follower caught up with it (1.10 m apart)" in \
+        of(out, Exit)[0].message
+    assert of(out, CancelGoal) and Velocity(0.0, 0.0) in out
+    assert run.step(4.0, Pose2D(1.1, 0.0, 0.0), goal=END) == []
+
+
+def test_mission_state_alone_also_ends():
+    run = Run()
+    out = run.step(1.0, Pose2D(1.0, 0.0, 0.0), goal=KITCHEN, ended=True)
+    assert of(out, Exit)
+
+
+def test_ended_and_lost_explores_last_room_then_stops_after_searching_it():
+    run = Run()
+    run.step(1.0, goal=KITCHEN)
+    run.step(3.5, goal=END)
+    now, out = rotate_full_turn(run, 3.5, goal=END)
+    assert run.machine.mode == EXPLORE and of(out, SendGoal)[0].pose.x == pytest.approx(3.0)
+    run.nav = NAV_SUCCEEDED
+    run.step(now + 5, goal=END)
+    assert run.machine.mode == ROTATE_SEARCH
+    now, out = rotate_full_turn(run, now + 5, goal=END)
+    assert run.machine.mode == STOPPED
+    assert 'without seeing the marker' in of(out, Exit)[0].message
+
+
+@pytest.mark.parametrize('bad, message', [
+    ({'search_speed': 2.0}, r'~search_speed = 2.0 must be in \(0, 1.82\]'),
+    ({'stop_distance': 1.0}, r'~stop_distance \(1.0\) < ~following_distance'),
+    ({'freshness': float('nan')}, r'~freshness = nan must be a non-negative number'),
+    ({'goal_heading': 'north'}, r"~goal_heading = 'north' must be one of"),
+    ({'search_angle': 0.0}, r'~search_angle = 0.0 must be positive'),
+])
+def test_bad_parameters_name_the_key(bad, message):
+    with pytest.raises(ValueError, match=message):
+        FollowerMachine(FollowerParams(**bad), 0.0)

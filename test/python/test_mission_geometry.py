@@ -1,0 +1,133 @@
+import math
+import random
+
+import numpy as np
+import pytest
+
+from leader_follower import goal_geometry as geo
+from leader_follower.marker_layout import course_layout
+from leader_follower.transforms import (compose, inverse, normalize_angle, quaternion_from_euler,
+                                        quaternion_from_matrix, quaternion_from_yaw,
+                                        rotation_matrix)
+
+LAYOUT = course_layout()
+
+
+def leader_transform(x, y, yaw):
+    return (x, y, 0.0), quaternion_from_yaw(yaw)
+
+
+def test_quaternion_from_euler_matches_tf():
+    transformations = pytest.importorskip('tf.transformations')
+    rng = random.Random(1)
+    for _ in range(50):
+        r, p, y = (rng.uniform(-3, 3) for _ in range(3))
+        np.testing.assert_allclose(quaternion_from_euler(r, p, y),
+                                   transformations.quaternion_from_euler(r, p, y), atol=1e-12)
+
+
+def test_matrix_round_trip_and_inverse():
+    rng = random.Random(2)
+    for _ in range(50):
+        q = quaternion_from_euler(*(rng.uniform(-3, 3) for _ in range(3)))
+        back = quaternion_from_matrix(rotation_matrix(q))
+        assert abs(abs(np.dot(back, q)) - 1) < 1e-9
+        t = ((rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-1, 1)), q)
+        identity = compose(t, inverse(t))
+        np.testing.assert_allclose(identity[0], (0, 0, 0), atol=1e-9)
+        assert abs(identity[1][3]) == pytest.approx(1, abs=1e-9)
+
+
+@pytest.mark.parametrize('face_yaw', [0.0, math.pi])
+def test_face_rotation_is_the_documented_plate_frame(face_yaw):
+    face = LAYOUT.front if face_yaw == 0 else LAYOUT.back
+    c, s = math.cos(face_yaw), math.sin(face_yaw)
+    rz = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    expected = rz @ np.array([[0, 0, 1], [1, 0, 0], [0, 1, 0]])
+    np.testing.assert_allclose(rotation_matrix(face.rotation), expected, atol=1e-12)
+    z_axis = rotation_matrix(face.rotation)[:, 2]
+    np.testing.assert_allclose(z_axis, (c, s, 0), atol=1e-12)
+
+
+def test_course_layout_values():
+    assert (LAYOUT.front.name, LAYOUT.back.name) == ('leader_marker_front', 'leader_marker_back')
+    assert LAYOUT.front.translation == (-0.04, 0.0, 0.30)
+    assert LAYOUT.back.translation == (-0.05, 0.0, 0.30)
+    assert LAYOUT.parent_frame == 'leader_tf/base_footprint'
+    assert (LAYOUT.dictionary, LAYOUT.marker_id, LAYOUT.size) == (0, 0, 0.15)
+    assert LAYOUT.border == pytest.approx(0.05)
+    with pytest.raises(ValueError, match='at least one module'):
+        course_layout(border_modules=0)
+
+
+def test_leader_recovered_from_either_face_for_many_poses():
+    rng = random.Random(3)
+    for _ in range(200):
+        x, y, yaw = rng.uniform(-8, 8), rng.uniform(-5, 5), rng.uniform(-math.pi, math.pi)
+        for face in LAYOUT.faces:
+            plate = compose(leader_transform(x, y, yaw), face.transform)
+            guess = yaw + rng.uniform(-1.2, 1.2)
+            leader, seen = geo.leader_from_marker(plate[0], plate[1], LAYOUT, previous_yaw=guess)
+            assert seen is face
+            assert leader.x == pytest.approx(x, abs=1e-9)
+            assert leader.y == pytest.approx(y, abs=1e-9)
+            assert normalize_angle(leader.yaw - yaw) == pytest.approx(0, abs=1e-9)
+
+
+def test_without_history_the_back_face_is_assumed():
+    plate = compose(leader_transform(1.0, 2.0, 0.5), LAYOUT.back.transform)
+    leader, face = geo.leader_from_marker(plate[0], plate[1], LAYOUT)
+    assert face is LAYOUT.back
+    assert leader.yaw == pytest.approx(0.5)
+
+
+def test_tilted_marker_still_gives_the_heading():
+    # tilted about the plate's horizontal x axis and turned in its own plane (about z)
+    tilt = compose(((0, 0, 0), quaternion_from_euler(0.3, 0, 0)),
+                   ((0, 0, 0), quaternion_from_euler(0, 0, 0.2)))
+    plate = compose(compose(leader_transform(0, 0, 1.0), LAYOUT.back.transform), tilt)
+    leader, _ = geo.leader_from_marker(plate[0], plate[1], LAYOUT)
+    assert leader.yaw == pytest.approx(1.0, abs=1e-9)
+
+
+def test_follow_goal_on_line_of_sight_for_many_poses():
+    rng = random.Random(4)
+    for _ in range(500):
+        leader = geo.Pose2D(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-3, 3))
+        follower = geo.Pose2D(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-3, 3))
+        d = rng.uniform(0.3, 1.5)
+        goal = geo.follow_goal(follower, leader, d)
+        assert geo.distance(goal, leader) == pytest.approx(d, abs=1e-9)
+        cross = (leader.x - follower.x) * (goal.y - follower.y) - \
+            (leader.y - follower.y) * (goal.x - follower.x)
+        assert cross == pytest.approx(0, abs=1e-9)
+        gap = geo.distance(follower, leader)
+        # on the follower's side of the leader: the goal is nearer the follower than the leader is
+        assert geo.distance(goal, follower) == pytest.approx(abs(gap - d), abs=1e-9)
+        assert goal.yaw == leader.yaw
+        facing = geo.follow_goal(follower, leader, d, heading='line_of_sight')
+        bearing = math.atan2(leader.y - facing.y, leader.x - facing.x)
+        assert normalize_angle(facing.yaw - bearing) == pytest.approx(0, abs=1e-9)
+
+
+def test_course_margin_formula_is_wrong_off_the_diagonal():
+    leader, follower, d = geo.Pose2D(3, 0, 0), geo.Pose2D(0, 0, 0), 0.8
+    course = geo.Pose2D(leader.x - d, leader.y - d, 0)
+    assert geo.distance(course, leader) == pytest.approx(d * math.sqrt(2))
+    goal = geo.follow_goal(follower, leader, d)
+    assert (goal.x, goal.y) == pytest.approx((2.2, 0.0))
+
+
+def test_follow_goal_degenerate_and_bad_mode():
+    p = geo.Pose2D(1, 1, 0)
+    assert geo.follow_goal(p, p, 0.8) is None
+    with pytest.raises(ValueError, match='heading'):
+        geo.follow_goal(p, geo.Pose2D(2, 2, 0), 0.8, heading='north')
+
+
+def test_bearing_in_view_and_pose_from_transform():
+    f = geo.Pose2D(0, 0, 0)
+    assert geo.bearing_in_view(f, geo.Pose2D(2, 1, 0), 0.67)
+    assert not geo.bearing_in_view(f, geo.Pose2D(-2, 0, 0), 0.67)
+    pose = geo.pose2d_from_transform((1, 2, 0), quaternion_from_yaw(2.0))
+    assert pose == pytest.approx((1, 2, 2.0))

@@ -1,0 +1,83 @@
+import pytest
+
+from leader_follower.freshness import detection_age, is_fresh
+from leader_follower.leader_tour import run_tour
+from leader_follower.teleop_keys import TeleopKeys
+from leader_follower.waypoints import Room
+
+ROOMS = [Room('livingroom', (1.0, 2.0, 0.0), (0, 0, 0, 1)),
+         Room('kitchen', (3.0, 0.0, 0.0), (0, 0, 0, 1)),
+         Room('bedroom', (-1.0, 0.0, 0.0), (0, 0, 1, 0))]
+
+
+class Recorder:
+    def __init__(self, results):
+        self.results, self.announced, self.logs, self.driven = list(results), [], [], []
+
+    def navigate(self, room):
+        self.driven.append(room.name)
+        return self.results.pop(0)
+
+    def announce(self, room, index, value):
+        self.announced.append((room.name if room else None, index, value))
+
+    def log(self, level, text):
+        self.logs.append((level, text))
+
+
+def test_tour_announces_each_room_before_driving_and_ends_explicitly():
+    rec = Recorder([(True, ''), (False, 'no path to goal'), (True, '')])
+    reached, failed = run_tour(ROOMS, rec.navigate, rec.announce, rec.log)
+    assert (reached, failed) == (['livingroom', 'bedroom'], ['kitchen'])
+    assert rec.announced[0] == ('livingroom', 0, ['livingroom', [1.0, 2.0, 0.0, 0, 0, 0, 1]])
+    assert rec.announced[-1] == (None, 3, ['end', []])
+    texts = [t for _, t in rec.logs]
+    assert 'livingroom reached' in texts
+    assert ('warn', 'kitchen not reached: no path to goal') in rec.logs
+    assert texts[-1] == 'tour ended: 2 of 3 rooms reached (not reached: kitchen)'
+
+
+def test_tour_stops_after_abort_when_configured():
+    rec = Recorder([(False, ''), (True, '')])
+    reached, failed = run_tour(ROOMS, rec.navigate, rec.announce, rec.log,
+                               continue_after_abort=False)
+    assert (reached, failed, rec.driven) == ([], ['livingroom'], ['livingroom'])
+    assert ('warn', 'livingroom not reached: no reason given') in rec.logs
+    assert rec.announced[-1][2] == ['end', []]
+
+
+def test_tour_honours_shutdown():
+    rec = Recorder([(True, '')] * 3)
+    run_tour(ROOMS, rec.navigate, rec.announce, rec.log, is_shutdown=lambda: True)
+    assert rec.driven == [] and rec.logs[0][0] == 'warn'
+
+
+def test_freshness_on_image_stamp():
+    assert detection_age(None, 5.0) is None
+    assert detection_age(4.8, 5.0) == pytest.approx(0.2)
+    assert is_fresh(4.75, 5.0, 0.3)
+    assert not is_fresh(4.69, 5.0, 0.3)
+    assert not is_fresh(None, 5.0, 0.3)
+    assert not is_fresh(9.0, 5.0, 0.3)  # from before a clock reset
+
+
+def test_teleop_keys_like_turtlebot3():
+    keys = TeleopKeys()
+    assert keys.press('w') and keys.linear == pytest.approx(0.01)
+    for _ in range(100):
+        keys.press('w')
+    assert keys.linear == pytest.approx(0.26)
+    for _ in range(30):
+        keys.press('d')
+    assert keys.angular == pytest.approx(-1.82)
+    assert not keys.press('z')
+    keys.press('x')
+    assert keys.linear == pytest.approx(0.25)
+    assert keys.press(' ') and (keys.linear, keys.angular) == (0.0, 0.0)
+    keys.press('a')
+    keys.press('s')
+    assert keys.angular == 0.0
+    assert '0.26 m/s' in keys.help() and 'room_service' in keys.help()
+    assert keys.status() == 'currently: linear 0.00 m/s, angular 0.00 rad/s'
+    with pytest.raises(ValueError, match='~max_linear = -1'):
+        TeleopKeys(max_linear=-1)
