@@ -1,0 +1,28 @@
+add_library(leader_follower_world
+  contact_tracker.cpp
+  diff_drive.cpp
+  laser_caster.cpp
+  plates.cpp
+  static_geometry.cpp
+  strict_yaml.cpp
+  world.cpp
+  world_build.cpp
+  world_config.cpp)
+target_include_directories(leader_follower_world PUBLIC ${LF_INCLUDE_DIR})
+target_link_libraries(leader_follower_world PUBLIC leader_follower_core box2d::box2d yaml-cpp)
+set_target_properties(leader_follower_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
+install(TARGETS leader_follower_world
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+add_executable(world_simulator ros/world_simulator_node.cpp ros/simulator_ros.cpp
+  ros/simulator_services.cpp ros/ros_conversions.cpp)
+lf_add_ros_target(world_simulator)
+target_link_libraries(world_simulator leader_follower_world)
+
+add_executable(map_server ros/map_server_node.cpp)
+lf_add_ros_target(map_server)
+target_link_libraries(map_server leader_follower_core)
+
+install(TARGETS world_simulator map_server
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
