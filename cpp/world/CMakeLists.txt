@@ -26,3 +26,12 @@ target_link_libraries(map_server leader_follower_core)
 
 install(TARGETS world_simulator map_server
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+lf_add_python_module(_world SOURCES python_module.cpp LIBS leader_follower_world)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_world test/test_world_config.cpp test/test_world_motion.cpp
+    test/test_world_sensors.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(test_world leader_follower_world gtest_main)
+  target_compile_definitions(test_world PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

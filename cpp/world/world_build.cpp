@@ -142,6 +142,12 @@ void World::Impl::addRobot(const RobotConfig& config_robot, size_t index) {
   fixture.density = static_cast<float>(waffle::kMass / (0.282 * 0.290));
   fixture.friction = 0.3f;
   robot.body->CreateFixture(&fixture);
+  // A differential drive turns about its wheel axle (base_footprint), not the footprint's
+  // centroid: put the centre of mass there. GetMassData's inertia is about the body origin.
+  b2MassData mass;
+  robot.body->GetMassData(&mass);
+  mass.center.SetZero();
+  robot.body->SetMassData(&mass);
   robot.scan_period_ticks =
       static_cast<uint64_t>(std::llround(config.physics_rate / config_robot.laser.rate));
   robot.odom_rng = Rng(seed * 1000003ULL + 2 * index + 1);
