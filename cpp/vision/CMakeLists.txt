@@ -1,0 +1,48 @@
+# ArUco API selection (OpenCV 4.6 vs >= 4.7) lives in aruco_compat.cpp only.
+add_library(leader_follower_aruco_compat STATIC aruco_compat.cpp)
+target_include_directories(leader_follower_aruco_compat PUBLIC ${LF_INCLUDE_DIR})
+target_link_libraries(leader_follower_aruco_compat PUBLIC opencv_core opencv_aruco)
+set_target_properties(leader_follower_aruco_compat PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(leader_follower_renderer
+  appearance.cpp
+  marker_texture.cpp
+  renderer.cpp
+  renderer_objects.cpp
+  scene.cpp)
+target_include_directories(leader_follower_renderer PUBLIC ${LF_INCLUDE_DIR})
+target_link_libraries(leader_follower_renderer
+  PUBLIC leader_follower_core Eigen3::Eigen opencv_core opencv_imgproc
+  PRIVATE leader_follower_aruco_compat yaml-cpp)
+
+add_library(leader_follower_detector
+  corner_refine.cpp
+  detector.cpp
+  fiducial_params.cpp)
+target_include_directories(leader_follower_detector PUBLIC ${LF_INCLUDE_DIR})
+target_link_libraries(leader_follower_detector
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
+  PRIVATE leader_follower_aruco_compat)
+
+set_target_properties(leader_follower_renderer leader_follower_detector PROPERTIES
+  POSITION_INDEPENDENT_CODE ON)
+install(TARGETS leader_follower_renderer leader_follower_detector
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+lf_add_python_module(_vision SOURCES python_module.cpp
+  LIBS leader_follower_renderer leader_follower_detector)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_vision
+    test/test_appearance.cpp
+    test/test_fiducial_params.cpp
+    test/test_round_trip.cpp
+    test/test_occlusion.cpp
+    test/test_real_images.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(test_vision leader_follower_renderer leader_follower_detector
+    leader_follower_aruco_compat opencv_calib3d opencv_imgcodecs gtest_main)
+  target_include_directories(test_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_vision PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

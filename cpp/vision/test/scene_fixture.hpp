@@ -1,0 +1,89 @@
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "leader_follower/core/occupancy_map.hpp"
+#include "leader_follower/vision/camera_model.hpp"
+#include "leader_follower/vision/detector.hpp"
+#include "leader_follower/vision/renderer.hpp"
+
+namespace leader_follower {
+namespace vision {
+namespace test {
+
+// A 12 m x 12 m room (5 cm cells) with walls one cell thick along its edges, origin at its
+// lower-left corner; extra wall cells can be added with addWall.
+inline OccupancyMap roomMap() {
+  OccupancyMap map;
+  map.width = map.height = 240;
+  map.resolution = 0.05;
+  map.origin_x = map.origin_y = -6.0;
+  map.data.assign(static_cast<size_t>(map.width) * map.height, OccupancyMap::kFree);
+  for (int i = 0; i < map.width; ++i) {
+    map.data[i] = map.data[static_cast<size_t>(map.height - 1) * map.width + i] =
+        OccupancyMap::kOccupied;
+    map.data[static_cast<size_t>(i) * map.width] =
+        map.data[static_cast<size_t>(i) * map.width + map.width - 1] = OccupancyMap::kOccupied;
+  }
+  return map;
+}
+
+// Marks the cells of the segment from (x0, y0) to (x1, y1) (m) as walls.
+inline void addWall(OccupancyMap* map, double x0, double y0, double x1, double y1) {
+  const int steps = static_cast<int>(std::hypot(x1 - x0, y1 - y0) / (0.25 * map->resolution)) + 1;
+  for (int i = 0; i <= steps; ++i) {
+    int cx = 0, cy = 0;
+    const double f = static_cast<double>(i) / steps;
+    if (map->worldToCell(x0 + f * (x1 - x0), y0 + f * (y1 - y0), &cx, &cy))
+      map->data[static_cast<size_t>(cy) * map->width + cx] = OccupancyMap::kOccupied;
+  }
+}
+
+inline Eigen::Isometry3d planarPose(double x, double y, double yaw) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(x, y, 0.0);
+  pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
+}
+
+// The follower at the origin looking along +x; the leader's back plate faces the camera.
+struct MarkerView {
+  Scene scene;
+  Eigen::Isometry3d camera_in_map;
+  Eigen::Isometry3d marker_in_camera;  // ground truth
+};
+
+// Leader placed so that its front plate (yaw 0, 0.30 m high) is `range` m ahead of the
+// camera along its optical axis, turned by `off_axis` rad about the vertical.
+inline MarkerView frontPlateView(double range, double off_axis, double border = 0.03,
+                                 double lateral = 0.0) {
+  MarkerView view;
+  const Eigen::Isometry3d follower = planarPose(0.0, 0.0, 0.0);
+  view.camera_in_map = follower * waffleCameraMount();
+  const Eigen::Vector3d cam = view.camera_in_map.translation();
+  const double yaw = M_PI + off_axis;  // the front face looks back at the camera
+  const Eigen::Isometry3d plate_offset = uprightPlateOffset(-0.04, 0.0, 0.30, 0.0);
+  // Place the leader so that the plate centre lands at (cam.x + range, cam.y + lateral).
+  const Eigen::Vector2d plate_xy(cam.x() + range, cam.y() + lateral);
+  const Eigen::Vector2d offset_xy = Eigen::Rotation2Dd(yaw) * plate_offset.translation().head<2>();
+  const Eigen::Isometry3d leader =
+      planarPose(plate_xy.x() - offset_xy.x(), plate_xy.y() - offset_xy.y(), yaw);
+  view.scene.robots = {{"follower", follower}, {"leader", leader}};
+  view.scene.plates = {{"leader", plate_offset, 0, 0, 0.15, border},
+                       {"leader", uprightPlateOffset(-0.05, 0.0, 0.30, M_PI), 0, 0, 0.15, border}};
+  view.marker_in_camera = view.camera_in_map.inverse() * leader * plate_offset;
+  return view;
+}
+
+// Rotation of the marker about the camera's vertical axis (optical -y), rad.
+inline double markerYaw(const Eigen::Matrix3d& rotation) {
+  const Eigen::Vector3d normal = rotation.col(2);
+  return std::atan2(normal.x(), -normal.z());
+}
+
+inline PinholeCamera vga() { return PinholeCamera::fromHorizontalFov(640, 480, 1.3439); }
+
+}  // namespace test
+}  // namespace vision
+}  // namespace leader_follower
