@@ -11,19 +11,29 @@ add_library(leader_follower_world
 target_include_directories(leader_follower_world PUBLIC ${LF_INCLUDE_DIR})
 target_link_libraries(leader_follower_world PUBLIC leader_follower_core box2d::box2d yaml-cpp)
 set_target_properties(leader_follower_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
-install(TARGETS leader_follower_world
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-add_executable(world_simulator ros/world_simulator_node.cpp ros/simulator_ros.cpp
-  ros/simulator_services.cpp ros/ros_conversions.cpp)
+# The ROS edge, shared by the node and the nodelet.
+add_library(leader_follower_world_ros ros/simulator_ros.cpp ros/simulator_services.cpp
+  ros/ros_conversions.cpp)
+lf_add_ros_target(leader_follower_world_ros)
+target_link_libraries(leader_follower_world_ros leader_follower_world)
+set_target_properties(leader_follower_world_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(world_simulator ros/world_simulator_node.cpp)
 lf_add_ros_target(world_simulator)
-target_link_libraries(world_simulator leader_follower_world)
+target_link_libraries(world_simulator leader_follower_world_ros)
+
+add_library(leader_follower_world_nodelets ros/world_simulator_nodelet.cpp)
+lf_add_ros_target(leader_follower_world_nodelets)
+target_link_libraries(leader_follower_world_nodelets leader_follower_world_ros)
 
 add_executable(map_server ros/map_server_node.cpp)
 lf_add_ros_target(map_server)
 target_link_libraries(map_server leader_follower_core)
 
+install(TARGETS leader_follower_world leader_follower_world_ros leader_follower_world_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS world_simulator map_server
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -11,7 +11,6 @@
 // /map and /map_metadata (frame ~frame_id, default "map").
 int main(int argc, char** argv) {
   ros::init(argc, argv, "map_server");
-  ros::NodeHandle nh, pnh("~");
   if (argc < 2) {
     ROS_FATAL("usage: map_server <map.yaml>");
     return 1;
@@ -23,6 +22,8 @@ int main(int argc, char** argv) {
     ROS_FATAL("map_server: %s", e.what());
     return 1;
   }
+  // The map is loaded before any NodeHandle, so a bad file fails at once, master or not.
+  ros::NodeHandle nh, pnh("~");
   std::string frame_id;
   pnh.param<std::string>("frame_id", frame_id, "map");
 
