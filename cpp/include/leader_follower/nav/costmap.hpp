@@ -1,0 +1,104 @@
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "leader_follower/core/occupancy_map.hpp"
+#include "leader_follower/nav/types.hpp"
+
+namespace leader_follower {
+namespace nav {
+
+struct CostmapParams {
+  double inflation_radius = 1.0;     // m, costs fall to zero beyond this distance
+  double cost_scaling_factor = 3.0;  // 1/m, exponential decay rate of the inflation cost
+  bool unknown_is_obstacle = true;   // unknown map cells are obstacles (else free)
+  double obstacle_range = 3.0;       // m, laser hits farther than this are not marked
+  double raytrace_range = 3.5;       // m, laser rays clear cells up to this distance
+  Footprint footprint = waffleFootprint();
+};
+
+// A 2-D costmap on the navigation map's grid with costmap_2d's cost values: a static layer
+// from the map, a laser obstacle layer (marked by hits, cleared by the rays through them)
+// and an inflation layer computed from the distance to the nearest obstacle of either.
+class Costmap {
+ public:
+  static constexpr uint8_t kLethal = 254;
+  static constexpr uint8_t kInscribed = 253;
+  static constexpr uint8_t kNoInformation = 255;
+  static constexpr float kFar = std::numeric_limits<float>::infinity();
+
+  Costmap(const OccupancyMap& map, const CostmapParams& params);
+
+  const OccupancyMap& map() const { return map_; }
+  const CostmapParams& params() const { return params_; }
+  double inscribedRadius() const { return inscribed_radius_; }
+  double circumscribedRadius() const { return circumscribed_radius_; }
+  int width() const { return map_.width; }
+  int height() const { return map_.height; }
+  double resolution() const { return map_.resolution; }
+
+  bool worldToCell(double x, double y, int* cx, int* cy) const {
+    return map_.worldToCell(x, y, cx, cy);
+  }
+  void cellToWorld(int cx, int cy, double* x, double* y) const { map_.cellToWorld(cx, cy, x, y); }
+
+  // Distance (m) from a cell's centre to the nearest obstacle cell's centre; 0 in obstacles.
+  float distance(int cx, int cy) const {
+    const size_t i = index(cx, cy);
+    return std::min(static_distance_[i], laser_distance_[i]);
+  }
+  // Distance at a world point; 0 outside the map.
+  float distanceAt(double x, double y) const;
+  // The same for the static map alone (laser obstacles ignored).
+  float staticDistanceAt(double x, double y) const;
+  // The costmap_2d cost of a cell (0..254; 255 for unknown space when tracked).
+  uint8_t cost(int cx, int cy) const;
+  uint8_t costAt(double x, double y) const;
+  bool isUnknown(int cx, int cy) const { return map_.at(cx, cy) == OccupancyMap::kUnknown; }
+  bool isStaticObstacle(int cx, int cy) const { return static_distance_[index(cx, cy)] == 0.0f; }
+  bool isLaserObstacle(int cx, int cy) const { return laser_marked_[index(cx, cy)] != 0; }
+  size_t laserObstacleCount() const { return laser_cells_.size(); }
+  // Changes whenever the obstacles change, so that users can cache what they derive.
+  uint64_t version() const { return version_; }
+
+  // One laser scan in the map frame. Every ray clears the laser obstacles it passes before
+  // its end (up to raytrace_range); a beam with a return (hit) marks its end cell when it is
+  // within obstacle_range. Beams without a return end at raytrace_range and only clear.
+  struct Beam {
+    Point2D end;
+    bool hit = false;
+  };
+  void updateLaser(const Point2D& origin, const std::vector<Beam>& beams);
+  // Removes every laser obstacle (move_base's clear-costmap recovery).
+  void clearLaserObstacles();
+
+  // True when the footprint at this pose touches an obstacle cell (static or laser) or
+  // leaves the map.
+  bool footprintCollides(const Pose2D& pose) const;
+
+  // The whole grid as nav_msgs/OccupancyGrid values (0..100, -1 unknown), row-major.
+  std::vector<int8_t> toOccupancyData() const;
+
+ private:
+  size_t index(int cx, int cy) const { return static_cast<size_t>(cy) * map_.width + cx; }
+  uint8_t costFromDistance(float d) const;
+  void computeStaticDistance();
+  void recomputeLaserDistance();
+
+  OccupancyMap map_;
+  CostmapParams params_;
+  double inscribed_radius_ = 0.0;
+  double circumscribed_radius_ = 0.0;
+  std::vector<float> static_distance_;
+  std::vector<float> laser_distance_;
+  std::vector<uint8_t> laser_marked_;
+  std::vector<int> laser_cells_;            // indices of marked cells
+  std::vector<int> laser_dirty_;            // cells whose laser distance is finite
+  std::vector<Point2D> footprint_samples_;  // points covering the footprint, base frame
+  uint64_t version_ = 0;
+};
+
+}  // namespace nav
+}  // namespace leader_follower

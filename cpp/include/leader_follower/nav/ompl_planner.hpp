@@ -1,0 +1,76 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "leader_follower/nav/costmap.hpp"
+#include "leader_follower/nav/roadmap.hpp"
+
+namespace leader_follower {
+namespace nav {
+
+struct PlannerParams {
+  double plan_clearance = 0.0;      // m, centre to obstacles; <= 0: circumscribed + 1.41 cells
+  double roadmap_build_time = 2.0;  // s at most, once, to build the PRM roadmap of the static map
+  int roadmap_milestones = 1000;    // roadmap size (0: no roadmap, RRT-Connect only)
+  double max_planning_time = 0.2;   // s, per PRM query and per RRT-Connect attempt
+  int planning_attempts = 4;        // RRT-Connect runs when the roadmap's path is blocked
+  double default_tolerance = 0.5;   // m, how far a start/goal may be from a cell with clearance
+  double path_resolution = 0.05;    // m between the points of the returned plan
+  double cost_weight = 0.5;         // m of extra length one metre at cost 252 is worth
+};
+
+struct PlanResult {
+  bool ok = false;
+  std::string error;          // why no plan, for the user
+  Path path;                  // start ... goal, evenly spaced
+  double time = 0.0;          // s of wall-clock planning time
+  double length = 0.0;        // m
+  bool from_roadmap = false;  // the roadmap's path was clear (else RRT-Connect planned)
+};
+
+// Global planning with OMPL in R^2 (a differential drive turns in place, so the heading is
+// not planned); states are valid where the centre keeps plan_clearance from the costmap's
+// obstacles. A PRM roadmap of the static map, built once, answers each request; when its
+// path is blocked by laser obstacles, RRT-Connect plans on the live costmap instead. Then
+// shortcutting and B-spline smoothing. See docs/nav.md.
+class OmplPlanner {
+ public:
+  OmplPlanner(const Costmap& costmap, const PlannerParams& params);
+  ~OmplPlanner();
+
+  PlanResult plan(const Point2D& start, const Point2D& goal);
+  // True while every point of the path from index `from` on keeps the centre collision-free.
+  bool pathClear(const Path& path, size_t from) const;
+  double clearance() const { return clearance_; }
+  const PlannerParams& params() const { return params_; }
+  const Roadmap& roadmap() const { return roadmap_; }
+
+ private:
+  struct Ompl;
+  // The nearest cell to p, within `radius`, that has clearance and a straight collision-free
+  // segment to p; false when there is none.
+  bool connector(const Point2D& p, double radius, Point2D* out) const;
+  bool segmentFree(const Point2D& a, const Point2D& b, double min_distance) const;
+  const std::vector<int>& components();
+  double pathCost(const Path& path) const;
+  void buildRoadmap();
+  bool roadmapPath(const Point2D& start, const Point2D& goal, Path* out);
+  bool rrtPath(const Point2D& start, const Point2D& goal, Path* out);
+  Path simplify(const Path& path);
+
+  const Costmap& costmap_;
+  PlannerParams params_;
+  double clearance_;
+  std::unique_ptr<Ompl> ompl_;
+  Roadmap roadmap_;
+  std::vector<int> labels_;
+  uint64_t labels_version_ = ~0ull;
+};
+
+// Points every `step` metres along the polyline, keeping its end points.
+Path resamplePath(const Path& path, double step);
+
+}  // namespace nav
+}  // namespace leader_follower

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "leader_follower/core/geometry.hpp"
+
+namespace leader_follower {
+namespace nav {
+
+struct Point2D {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// A velocity command in the robot frame: m/s forward, rad/s counter-clockwise.
+struct Twist {
+  double v = 0.0;
+  double w = 0.0;
+};
+
+// A global plan: positions in the map frame, the last one at the goal.
+using Path = std::vector<Point2D>;
+
+inline double pathLength(const Path& path) {
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i)
+    length += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return length;
+}
+
+// A footprint polygon in the robot's base frame (x forward, y left), metres.
+using Footprint = std::vector<Point2D>;
+
+// The TurtleBot3 Waffle's footprint (docs/architecture.md).
+inline Footprint waffleFootprint() {
+  return {{-0.205, -0.145}, {-0.205, 0.145}, {0.077, 0.145}, {0.077, -0.145}};
+}
+
+// Smallest distance from the origin to an edge (costmap_2d's inscribed radius).
+double inscribedRadius(const Footprint& footprint);
+// Largest distance from the origin to a vertex (costmap_2d's circumscribed radius).
+double circumscribedRadius(const Footprint& footprint);
+
+}  // namespace nav
+}  // namespace leader_follower

@@ -1,0 +1,158 @@
+#include "leader_follower/nav/navigator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace leader_follower {
+namespace nav {
+
+Navigator::Navigator(Costmap* costmap, const PlannerParams& planner,
+                     const ControllerParams& controller, const NavigatorParams& params)
+    : costmap_(costmap),
+      planner_(*costmap, planner),
+      controller_(*costmap, controller),
+      params_(params) {}
+
+std::string Navigator::start(const Pose2D& robot, const Pose2D& goal, double now) {
+  const PlanResult result = planner_.plan({robot.x, robot.y}, {goal.x, goal.y});
+  if (!result.ok) {
+    if (active()) cancel();
+    state_ = NavState::kAborted;
+    return result.error;
+  }
+  goal_ = goal;
+  plan_ = result.path;
+  controller_.setPlan(plan_, goal.theta);
+  state_ = NavState::kFollowing;
+  recovery_index_ = 0;
+  resetWatchdogs(robot, now);
+  last_plan_check_ = now;
+  return "";
+}
+
+void Navigator::cancel() {
+  state_ = NavState::kIdle;
+  controller_.resetVelocity();
+}
+
+void Navigator::resetWatchdogs(const Pose2D& robot, double now) {
+  blocked_since_ = -1.0;
+  plan_failing_since_ = -1.0;
+  progress_pose_ = robot;
+  progress_time_ = now;
+}
+
+bool Navigator::replan(const Pose2D& robot, std::string* error) {
+  const PlanResult result = planner_.plan({robot.x, robot.y}, {goal_.x, goal_.y});
+  if (!result.ok) {
+    *error = result.error;
+    return false;
+  }
+  plan_ = result.path;
+  controller_.setPlan(plan_, goal_.theta);
+  return true;
+}
+
+NavStep Navigator::finish(NavState state, const std::string& text) {
+  state_ = state;
+  controller_.resetVelocity();
+  NavStep step;
+  step.state = state;
+  step.text = text;
+  return step;
+}
+
+NavStep Navigator::recover(const Pose2D& robot, double now, const std::string& why) {
+  if (!params_.recovery_behavior_enabled) return finish(NavState::kAborted, "stuck: " + why);
+  std::string error;
+  if (recovery_index_ == 0) {
+    recovery_index_ = 1;
+    costmap_->clearLaserObstacles();
+    if (replan(robot, &error)) {
+      resetWatchdogs(robot, now);
+      NavStep step;
+      step.state = state_;
+      step.text = "recovery: cleared the laser obstacles (" + why + ")";
+      return step;
+    }
+  }
+  if (recovery_index_ == 1 && params_.clearing_rotation_allowed) {
+    recovery_index_ = 2;
+    recovery_reason_ = why;
+    state_ = NavState::kRotatingRecovery;
+    rotated_ = 0.0;
+    last_yaw_ = robot.theta;
+    NavStep step;
+    step.state = state_;
+    step.text = "recovery: rotating in place (" + why + ")";
+    return step;
+  }
+  return finish(NavState::kAborted, "stuck after recovery: " + why);
+}
+
+NavStep Navigator::update(const Pose2D& robot, double now, double dt) {
+  NavStep step;
+  step.state = state_;
+  if (!active()) return step;
+
+  if (state_ == NavState::kRotatingRecovery) {
+    rotated_ += std::abs(normalizeAngle(robot.theta - last_yaw_));
+    last_yaw_ = robot.theta;
+    const double w = std::min(1.0, controller_.params().max_vel_theta);
+    step.cmd = controller_.rotate(robot, w, dt);
+    const bool rotation_blocked = step.cmd.w == 0.0;
+    if (rotated_ < 2.0 * M_PI && !rotation_blocked) return step;
+    costmap_->clearLaserObstacles();
+    std::string error;
+    if (!replan(robot, &error))
+      return finish(NavState::kAborted, "stuck after recovery: " + recovery_reason_ + "; " + error);
+    state_ = NavState::kFollowing;
+    resetWatchdogs(robot, now);
+    step.state = state_;
+    return step;
+  }
+
+  const ControlOutput out = controller_.compute(robot, dt);
+  if (out.status == ControlStatus::kReached) return finish(NavState::kSucceeded, "");
+  const bool blocked = out.status == ControlStatus::kBlocked;
+  const double period = params_.planner_frequency > 0.0 ? 1.0 / params_.planner_frequency : 1.0;
+  const bool check_due = params_.planner_frequency > 0.0 || blocked;
+  if (check_due && now - last_plan_check_ >= period) {
+    last_plan_check_ = now;
+    if (!blocked && planner_.pathClear(plan_, controller_.progress())) {
+      plan_failing_since_ = -1.0;
+    } else if (replan(robot, &plan_error_)) {
+      plan_failing_since_ = -1.0;
+    } else if (plan_failing_since_ < 0.0) {
+      plan_failing_since_ = now;
+    }
+    if (plan_failing_since_ >= 0.0 && now - plan_failing_since_ > params_.planner_patience)
+      return recover(robot, now, "no valid plan: " + plan_error_);
+  }
+  if (!blocked) {
+    blocked_since_ = -1.0;
+  } else if (blocked_since_ < 0.0) {
+    blocked_since_ = now;
+  } else if (now - blocked_since_ > params_.controller_patience) {
+    return recover(robot, now, "blocked by an obstacle");
+  }
+  if (std::hypot(robot.x - progress_pose_.x, robot.y - progress_pose_.y) >
+          params_.oscillation_distance ||
+      out.status == ControlStatus::kRotatingToGoal) {
+    if (std::hypot(robot.x - progress_pose_.x, robot.y - progress_pose_.y) >
+        params_.oscillation_distance)
+      recovery_index_ = 0;
+    progress_pose_ = robot;
+    progress_time_ = now;
+  } else if (params_.oscillation_timeout > 0.0 &&
+             now - progress_time_ > params_.oscillation_timeout) {
+    return recover(robot, now, "no progress for oscillation_timeout");
+  }
+  step.cmd = out.cmd;
+  step.state = state_;
+  step.tracking_error = out.tracking_error;
+  return step;
+}
+
+}  // namespace nav
+}  // namespace leader_follower
