@@ -9,10 +9,10 @@ namespace {
 
 class ClosestHit : public b2RayCastCallback {
  public:
-  explicit ClosestHit(const b2Body* self) : self_(self) {}
+  ClosestHit(const b2Body* self, const b2Body* only) : self_(self), only_(only) {}
 
   float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
-    if (fixture->GetBody() == self_) return -1.0f;
+    if (fixture->GetBody() == self_ || (only_ && fixture->GetBody() != only_)) return -1.0f;
     fraction_ = fraction;
     return fraction;
   }
@@ -20,13 +20,14 @@ class ClosestHit : public b2RayCastCallback {
 
  private:
   const b2Body* self_;
+  const b2Body* only_;
   float fraction_ = 2.0f;
 };
 
 }  // namespace
 
-LaserScan castLaser(const b2World& scene, const b2Body* self, const Pose2D& origin,
-                    const LaserConfig& laser, Rng* rng) {
+LaserScan castLaser(const b2World& scene, const b2Body* self, const b2Body* walls,
+                    const Pose2D& origin, const LaserConfig& laser, Rng* rng) {
   LaserScan scan;
   scan.angle_min = laser.angle_min;
   scan.angle_increment =
@@ -40,7 +41,7 @@ LaserScan castLaser(const b2World& scene, const b2Body* self, const Pose2D& orig
     const double angle = origin.theta + laser.angle_min + i * scan.angle_increment;
     const b2Vec2 end(static_cast<float>(origin.x + laser.range_max * std::cos(angle)),
                      static_cast<float>(origin.y + laser.range_max * std::sin(angle)));
-    ClosestHit hit(self);
+    ClosestHit hit(self, walls);
     scene.RayCast(&hit, start, end);
     if (hit.fraction() > 1.0f) {
       scan.ranges[i] = inf;

@@ -10,9 +10,10 @@ namespace leader_follower {
 namespace world {
 
 // Casts one sweep of `laser` from `origin` (the base_scan pose in the map) against every
-// fixture of `scene` except those of `self`; Gaussian range noise from `rng` when enabled.
-LaserScan castLaser(const b2World& scene, const b2Body* self, const Pose2D& origin,
-                    const LaserConfig& laser, Rng* rng);
+// fixture of `scene` except those of `self` (and of every body but `walls` when `walls` is
+// set); Gaussian range noise from `rng` when enabled.
+LaserScan castLaser(const b2World& scene, const b2Body* self, const b2Body* walls,
+                    const Pose2D& origin, const LaserConfig& laser, Rng* rng);
 
 }  // namespace world
 }  // namespace leader_follower

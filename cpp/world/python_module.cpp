@@ -98,10 +98,13 @@ PYBIND11_MODULE(_world, m) {
           py::arg("robot"))
       .def(
           "scan",
-          [](lfw::World& w, const py::object& r) { return scanDict(w.scan(robotOf(w, r))); },
-          py::arg("robot"),
+          [](lfw::World& w, const py::object& r, bool see_robots) {
+            return scanDict(w.scan(robotOf(w, r), see_robots));
+          },
+          py::arg("robot"), py::arg("see_robots") = true,
           "one laser sweep now: dict of angle_min, angle_increment, range_min, range_max, "
-          "ranges (float32 array; +inf no return, -inf closer than range_min)")
+          "ranges (float32 array; +inf no return, -inf closer than range_min); "
+          "see_robots=False: walls only")
       .def(
           "contacts",
           [](lfw::World& w) {

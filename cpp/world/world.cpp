@@ -104,10 +104,11 @@ bool World::scanDue(size_t robot) const {
   return sim.config.laser.enabled && impl_->tick % sim.scan_period_ticks == 0;
 }
 
-LaserScan World::scan(size_t robot) {
+LaserScan World::scan(size_t robot, bool see_robots) {
   RobotSim& sim = impl_->robots.at(robot);
   const Pose2D origin = composePose(pose(robot), {kLaserOffsetX, kLaserOffsetY, 0.0});
-  LaserScan scan = castLaser(impl_->scene, sim.body, origin, sim.config.laser, &sim.laser_rng);
+  LaserScan scan = castLaser(impl_->scene, sim.body, see_robots ? nullptr : impl_->walls, origin,
+                             sim.config.laser, &sim.laser_rng);
   scan.tick = impl_->tick;
   return scan;
 }

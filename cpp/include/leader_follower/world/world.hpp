@@ -67,7 +67,8 @@ class World {
 
   // True at the ticks where the robot's laser produces a scan (its rate).
   bool scanDue(size_t robot) const;
-  LaserScan scan(size_t robot);
+  // A sweep from the robot's laser now; with see_robots false only walls return (mapping).
+  LaserScan scan(size_t robot, bool see_robots = true);
 
   // Contacts that began since the last call, and the count since construction or reset.
   std::vector<ContactEvent> takeContacts();
