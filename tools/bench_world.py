@@ -25,6 +25,17 @@ CLEARANCE = 0.45  # m of free space around each start (footprint radius ~0.25 m)
 SPACING = 0.9     # m between starts
 
 
+def cpu_model():
+    try:
+        with open('/proc/cpuinfo') as info:
+            for line in info:
+                if line.startswith('model name'):
+                    return line.split(':', 1)[1].strip()
+    except OSError:
+        pass
+    return platform.machine()
+
+
 def free_starts(count):
     """Start positions on free cells with clearance, spread over the house, deterministic."""
     grid = _core.load_occupancy_map(MAP)
@@ -87,8 +98,8 @@ def main():
     args = parser.parse_args()
 
     print('command: %s' % ' '.join([os.path.basename(sys.executable)] + sys.argv))
-    print('machine: %s, %s, %d CPUs, Python %s' % (
-        platform.node(), platform.processor() or platform.machine(), os.cpu_count(),
+    print('machine: %s, %s, %d CPUs, load average %.1f, Python %s' % (
+        platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
         platform.python_version()))
     with tempfile.TemporaryDirectory() as folder:
         header = ('robots', 'ticks/s', 'real-time x', 'contacts', 'wall rects')
