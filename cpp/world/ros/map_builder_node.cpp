@@ -41,7 +41,7 @@ class MapBuilderNode {
     geometry.height = static_cast<int>(std::ceil(size_y / geometry.resolution));
     builder_ = std::make_unique<lfw::MapBuilder>(geometry);
     truth_sub_ = nh.subscribe("/" + robot + "/ground_truth", 100, &MapBuilderNode::onTruth, this);
-    scan_sub_ = nh.subscribe("/" + robot + "/scan", 10, &MapBuilderNode::onScan, this);
+    scan_sub_ = nh.subscribe("/" + robot + "/scan", 50, &MapBuilderNode::onScan, this);
     save_srv_ = pnh.advertiseService("save", &MapBuilderNode::onSave, this);
     ROS_INFO("map_builder: mapping with %s, %d x %d cells, writing %s", robot.c_str(),
              geometry.width, geometry.height, output_.c_str());
@@ -55,25 +55,45 @@ class MapBuilderNode {
  private:
   void onTruth(const nav_msgs::Odometry::ConstPtr& msg) {
     truth_.push_back(msg);
-    while (truth_.size() > 100) truth_.pop_front();
+    while (truth_.size() > 200) truth_.pop_front();
+    integratePending();
   }
 
+  // The simulator publishes a tick's scan before its ground truth: hold each scan until the
+  // pose of its stamp has arrived.
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    pending_.push_back(msg);
+    while (pending_.size() > 50) pending_.pop_front();
+    integratePending();
+  }
+
+  void integratePending() {
+    while (!pending_.empty() && !truth_.empty() &&
+           truth_.back()->header.stamp >= pending_.front()->header.stamp) {
+      integrate(*pending_.front());
+      pending_.pop_front();
+    }
+  }
+
+  void integrate(const sensor_msgs::LaserScan& msg) {
     nav_msgs::Odometry::ConstPtr best;
     for (const auto& truth : truth_)
-      if (!best || std::fabs((truth->header.stamp - msg->header.stamp).toSec()) <
-                       std::fabs((best->header.stamp - msg->header.stamp).toSec()))
+      if (!best || std::fabs((truth->header.stamp - msg.header.stamp).toSec()) <
+                       std::fabs((best->header.stamp - msg.header.stamp).toSec()))
         best = truth;
-    if (!best || std::fabs((best->header.stamp - msg->header.stamp).toSec()) > 0.011) return;
+    if (std::fabs((best->header.stamp - msg.header.stamp).toSec()) > 1e-3) {
+      ROS_WARN_THROTTLE(5.0, "map_builder: no ground truth at the scan's stamp; scan skipped");
+      return;
+    }
     const auto& q = best->pose.pose.orientation;
     const lf::Pose2D base{best->pose.pose.position.x, best->pose.pose.position.y,
                           lf::yawFromQuaternion(q.x, q.y, q.z, q.w)};
     lfw::LaserScan scan;
-    scan.angle_min = msg->angle_min;
-    scan.angle_increment = msg->angle_increment;
-    scan.range_min = msg->range_min;
-    scan.range_max = msg->range_max;
-    scan.ranges = msg->ranges;
+    scan.angle_min = msg.angle_min;
+    scan.angle_increment = msg.angle_increment;
+    scan.range_min = msg.range_min;
+    scan.range_max = msg.range_max;
+    scan.ranges = msg.ranges;
     builder_->integrate(lf::composePose(base, {lfw::kLaserOffsetX, lfw::kLaserOffsetY, 0.0}), scan);
   }
 
@@ -98,6 +118,7 @@ class MapBuilderNode {
   std::string output_;
   std::unique_ptr<lfw::MapBuilder> builder_;
   std::deque<nav_msgs::Odometry::ConstPtr> truth_;
+  std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;
   ros::Subscriber truth_sub_, scan_sub_;
   ros::ServiceServer save_srv_;
 };
