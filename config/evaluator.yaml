@@ -1,0 +1,51 @@
+# Parameters of the evaluator node (python/scripts/evaluator); every key optional.
+# Times are sim time. Load with <rosparam file="$(find leader_follower)/config/evaluator.yaml"/>
+# inside the node; an unknown key or a bad value stops the node with exit status 2.
+
+# Robot names: topics /<leader>/ground_truth, /<leader>/mission_state,
+# /<follower>/ground_truth, /<follower>/mode. Default leader, follower.
+leader: leader
+follower: follower
+
+# ArUco id of the leader's marker; a message on /fiducial_transforms containing it is a
+# detection. Default 0.
+fiducial_id: 0
+
+# Follower-leader distance band counted as "within target", [low, high] in m.
+# Default [0.5, 1.5].
+target_band: [0.5, 1.5]
+
+# A gap between two detections longer than this is a track loss, s. Default 1.0.
+loss_timeout: 1.0
+
+# The leader has reached a room when its ground truth comes this close to the room's
+# goal while it is the current goal, m. Default 0.4.
+room_tolerance: 0.4
+
+# The leader "moves" (for the distance while moving) above this speed, m/s. Default 0.05.
+moving_speed: 0.05
+
+# Grid on which the distance is sampled for its statistics, s. Default 0.1.
+sample_period: 0.1
+
+# Contacts of the same two bodies closer together than this count as one collision, s.
+# Default 0.5.
+contact_merge: 0.5
+
+# The run ends with outcome time_limit (exit status 1) after this long, s. Default 900.
+time_limit: 900.0
+
+# The run ends with outcome completed (exit status 0) once the mission has ended and the
+# follower has been in mode "stopped" for this long, s. Default 1.0.
+settle_time: 1.0
+
+# Folder for metrics.json and summary.txt (created if missing; relative to the node's
+# working directory, which roslaunch sets to ROS_HOME). Default ".".
+output_dir: .
+
+# Exit (and so end a launch in which the node is required="true") when the run is over.
+# false: stay up with the latched /evaluation/summary (for rostests). Default true.
+exit_when_done: true
+
+# Publish /evaluation/markers (rooms, leader goal, track losses, collisions). Default true.
+publish_markers: true
