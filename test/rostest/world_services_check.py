@@ -5,11 +5,11 @@ import unittest
 
 import rospy
 import rostest
-from geometry_msgs.msg import Pose2D
+from geometry_msgs.msg import Pose2D, Twist
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Trigger
 
-from leader_follower.msg import MarkerPlate, WorldState
+from leader_follower.msg import ContactEvent, MarkerPlate, WorldState
 from leader_follower.srv import AttachObject, DetachObject, SetRobotPose, StepSimulation
 
 
@@ -48,8 +48,10 @@ class WorldServicesTest(unittest.TestCase):
         cls.reset = rospy.ServiceProxy('/world/reset', Trigger)
         cls.state = None
         cls.truth = None
+        cls.contacts = []
         cls.subs = [rospy.Subscriber('/world/state', WorldState, cls.on_state),
-                    rospy.Subscriber('/leader/ground_truth', Odometry, cls.on_truth)]
+                    rospy.Subscriber('/leader/ground_truth', Odometry, cls.on_truth),
+                    rospy.Subscriber('/world/contacts', ContactEvent, cls.contacts.append)]
         wait_for(lambda: cls.state is not None and cls.truth is not None, 'the world state')
 
     @classmethod
@@ -124,6 +126,22 @@ class WorldServicesTest(unittest.TestCase):
         self.assertIn("no object named 'nothing'", answer.message)
         self.assertTrue(self.detach('leader_marker_front').success)
         wait_for(lambda: not self.state.plates, 'the plate to leave /world/state')
+
+    def test_5_contact_event_names_both_robots(self):
+        self.assertTrue(self.reset().success)
+        pub = rospy.Publisher('/leader/cmd_vel', Twist, queue_size=1)
+        wait_for(lambda: pub.get_num_connections() > 0, 'the simulator on /leader/cmd_vel')
+        twist = Twist()
+        twist.linear.x = -0.26  # backwards into the follower, 0.72 m behind
+        rate = rospy.Rate(10)
+        until = rospy.get_time() + 30.0
+        while not self.contacts and rospy.get_time() < until and not rospy.is_shutdown():
+            pub.publish(twist)
+            rate.sleep()
+        self.assertEqual([(c.body_a, c.body_b) for c in self.contacts], [('leader', 'follower')])
+        self.assertAlmostEqual(self.contacts[0].point.x, 4.08, delta=0.05)
+        self.assertEqual(self.contacts[0].header.frame_id, 'map')
+        self.assertTrue(self.reset().success)
 
 
 if __name__ == '__main__':
