@@ -7,7 +7,19 @@ repo="$(cd "$(dirname "$0")/.." && pwd)"
 ws="${LF_WS:-$repo/build/ws}"
 
 mkdir -p "$ws/src" "$ws/devel/lib/python3/dist-packages"
-ln -sfn "$repo" "$ws/src/leader_follower"
+# The package in src/ is a folder of links to the repository's top-level entries, all but
+# build/: roslaunch and rostest walk the package folder following links, and a link to the
+# repository itself would lead them into the workspaces under build/ and round in a loop.
+pkg="$ws/src/leader_follower"
+[[ -L "$pkg" ]] && rm "$pkg"
+mkdir -p "$pkg"
+for link in "$pkg"/*; do
+  [[ -L "$link" && ! -e "$link" ]] && rm "$link"
+done
+for entry in "$repo"/*; do
+  [[ "$(basename "$entry")" == build ]] && continue
+  ln -sfn "$entry" "$pkg/$(basename "$entry")"
+done
 cd "$ws"
 if [[ ! -f .catkin_tools/profiles/default/config.yaml ]] || [[ ! -f .catkin_tools/.lf_configured ]]; then
   echo "[build] configuring workspace $ws"
