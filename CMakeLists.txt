@@ -71,6 +71,17 @@ foreach(component ${LF_COMPONENTS})
 endforeach()
 
 install(DIRECTORY launch maps config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS
+  python/scripts/leader
+  python/scripts/follower
+  python/scripts/fiducial_broadcaster
+  python/scripts/spawn_marker_on_robot
+  python/scripts/room_service
+  python/scripts/teleop_key
+  python/scripts/evaluator
+  python/scripts/export_bag
+  python/scripts/run_trials
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY cpp/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(FILES cpp/world/nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/world)
 install(FILES cpp/vision/nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/vision)

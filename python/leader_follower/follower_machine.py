@@ -29,6 +29,7 @@ class FollowerMachine:
         self.last_goal_time = None
         self.last_room = None         # last room of the tour, kept after the end
         self.searched_last_room = False
+        self.explored_room = None     # the leader goal explore is driving to
         self._search = None           # (start time, turned angle, previous yaw, direction)
         self._out = []
 
@@ -114,6 +115,8 @@ class FollowerMachine:
         if p.finish_goal_when_lost and inputs.nav == NAV_ACTIVE and self.last_goal is not None:
             return
         age = detection_age(inputs.detection_stamp, inputs.now)
+        if age is not None and age < p.freshness + p.lost_grace:
+            return
         why = 'no marker seen yet' if age is None else \
             'marker lost: latest image %.2f s old > %.2f s' % (age, p.freshness)
         self._start_search(inputs, why)
@@ -150,35 +153,50 @@ class FollowerMachine:
             self._stop(inputs.nav, "the leader's tour has ended; the follower %s at the last "
                        "room without seeing the marker" % how)
             return
-        target = self._explore_target()
-        if target is None:
-            self._out.append(Note('no marker after a full turn and no /leader_goal yet: '
-                                  'searching again'))
-            self._search = [inputs.now, 0.0, previous, direction]
+        if self.last_room is None:
+            self._search_again(inputs, 'no marker after a full turn and no /leader_goal yet')
+            return
+        goal = self._explore_goal(inputs.follower)
+        if goal is None:
+            self.searched_last_room = ended
+            self._search_again(inputs, 'no marker after a full turn at room %s'
+                               % self.last_room.room)
             return
         self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
                     % (how, self.last_room.room))
-        self._send(target, inputs.now, 'explore to room %s' % self.last_room.room)
+        self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
+        self.explored_room = self.last_room
 
-    def _explore_target(self):
-        if self.last_room is None:
-            return None
+    def _search_again(self, inputs, why):
+        self._out.append(Note(why + ': searching again'))
+        self._search = [inputs.now, 0.0, self._search[2], self._search[3]]
+
+    def _explore_goal(self, follower):
+        """Short of the leader's goal by following_distance, facing it; None when near it."""
         x, y, _, qx, qy, qz, qw = self.last_room.pose
-        return geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
+        room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
+        if follower is None:
+            return room
+        p = self.params
+        if geo.distance(follower, room) <= p.following_distance + p.goal_displacement:
+            return None
+        return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
 
     def _explore(self, inputs, ended):
-        target = self._explore_target()
-        if target is not None and self.last_goal is not None and \
-                geo.distance(target, self.last_goal) > 1e-3:
-            self._send(target, inputs.now, "the leader's goal changed to room %s"
-                       % self.last_room.room)
-            return
-        if inputs.nav == NAV_SUCCEEDED:
+        room = self.last_room.room
+        if self.last_room != self.explored_room:
+            self.explored_room = self.last_room
+            goal = self._explore_goal(inputs.follower)
+            if goal is not None:
+                self._send(goal, inputs.now, "the leader's goal changed to room %s" % room)
+            else:
+                self.searched_last_room = ended
+                self._start_search(inputs, "already near room %s, the leader's new goal" % room)
+        elif inputs.nav == NAV_SUCCEEDED:
             self.searched_last_room = ended
-            self._start_search(inputs, 'reached room %s without seeing the marker'
-                               % self.last_room.room)
+            self._start_search(inputs, 'reached room %s without seeing the marker' % room)
         elif inputs.nav in (NAV_FAILED, NAV_IDLE):
-            self._start_search(inputs, 'explore goal to room %s failed' % self.last_room.room)
+            self._start_search(inputs, 'explore goal to room %s failed' % room)
 
     def _stop(self, nav, reason):
         self._cancel(nav, reason)

@@ -26,6 +26,7 @@ class FollowerParams:
     backoff_speed: float = 0.05         # m/s
     freshness: float = 0.3              # s (sim), an older detection counts as lost
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
+    lost_grace: float = 1.0             # s (sim), stand still this long after a loss
     goal_displacement: float = 0.2      # m, smaller goal moves send no new goal
     goal_heading_change: float = 0.35   # rad, smaller heading changes send no new goal
     min_goal_interval: float = 0.5      # s (sim), between two goals sent to move_base

@@ -7,7 +7,7 @@ from leader_follower.follower_machine import FollowerMachine
 from leader_follower.follower_types import (
     DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
     STOPPED, CancelGoal, Exit, FollowerParams, Inputs, ModeChange, Note, SendGoal, Velocity)
-from leader_follower.goal_geometry import Pose2D
+from leader_follower.goal_geometry import Pose2D, distance
 from leader_follower.leader_goal import parse_leader_goal
 
 KITCHEN = parse_leader_goal(['kitchen', [3.0, -3.5, 0, 0, 0, 0, 1]])
@@ -81,7 +81,7 @@ def test_too_close_stops_and_closer_backs_off():
 
 
 def test_stale_detection_counts_as_lost_and_search_turns_within_limits():
-    run = Run(finish_goal_when_lost=False)
+    run = Run(finish_goal_when_lost=False, lost_grace=0.0)
     run.step(1.0, Pose2D(3.0, 1.0, 0.0))
     out = run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=0.31)
     change = of(out, ModeChange)[0]
@@ -89,6 +89,13 @@ def test_stale_detection_counts_as_lost_and_search_turns_within_limits():
     assert of(out, CancelGoal)
     turn = of(out, Velocity)[0]
     assert turn.linear == 0 and 0 < turn.angular <= 1.82  # leader was to the left: turn left
+
+
+def test_lost_grace_stands_still_before_searching():
+    run = Run(finish_goal_when_lost=False)
+    run.step(1.0, Pose2D(3.0, 1.0, 0.0))
+    assert not run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=1.2)
+    assert of(run.step(1.6, Pose2D(3.0, 1.0, 0.0), age=1.31), ModeChange)
 
 
 def test_fresh_enough_detection_is_followed():
@@ -113,7 +120,7 @@ def test_startup_grace_then_search_direction_right_when_leader_was_right():
     assert of(out, ModeChange)[0].reason == 'no marker seen yet'
     run = Run(finish_goal_when_lost=False)
     run.step(1.0, Pose2D(3.0, -1.0, 0.0))
-    assert of(run.step(2.0), Velocity)[0].angular < 0
+    assert of(run.step(2.5), Velocity)[0].angular < 0
 
 
 def rotate_full_turn(run, start, speed=0.9, dt=0.1, **kwargs):
@@ -137,11 +144,15 @@ def test_full_turn_then_explore_to_leader_goal_then_reacquire():
     assert now - 3.5 == pytest.approx(2 * math.pi / 0.9, abs=0.15)
     change = of(out, ModeChange)[0]
     assert change.mode == EXPLORE and 'room kitchen' in change.reason
+    # short of the leader's goal by the following distance, facing it: never on its spot
     goal = of(out, SendGoal)[0].pose
-    assert (goal.x, goal.y, goal.yaw) == pytest.approx((3.0, -3.5, 0.0))
+    room = Pose2D(3.0, -3.5, 0.0)
+    assert distance(goal, room) == pytest.approx(0.8)
+    assert goal.yaw == pytest.approx(math.atan2(-3.5, 3.0))
+    assert distance(goal, run.follower) == pytest.approx(distance(room, run.follower) - 0.8)
     # the leader moves on: explore follows its new goal
     out = run.step(now + 1, goal=BEDROOM)
-    assert of(out, SendGoal)[0].pose.x == pytest.approx(-6.0)
+    assert distance(of(out, SendGoal)[0].pose, Pose2D(-6.0, -0.3, 0)) == pytest.approx(0.8)
     # re-acquisition during explore: at once, explore goal cancelled
     out = run.step(now + 1.2, Pose2D(2.0, 0.0, 0.0), goal=BEDROOM)
     assert of(out, CancelGoal)
@@ -175,6 +186,21 @@ def test_robot_that_cannot_turn_still_ends_the_search_on_time():
     run.step(3.5)
     out = run.step(3.5 + 2 * 2 * math.pi / 0.9 + 2.1)
     assert 'turned only 0.00 rad' in of(out, ModeChange)[0].reason
+
+
+def test_explore_when_already_near_the_room_searches_there():
+    run = Run()
+    run.follower = Pose2D(2.5, -3.0, 0.0)
+    run.step(3.5)
+    notes, now = [], 3.5
+    for _ in range(80):
+        now += 0.1
+        run.follower = run.follower._replace(yaw=math.remainder(run.follower.yaw + 0.09, 6.2832))
+        notes += of(run.step(now), Note)
+    assert run.machine.mode == ROTATE_SEARCH
+    assert notes == [Note('no marker after a full turn at room kitchen: searching again')]
+    now, out = rotate_full_turn(run, now, goal=END)
+    assert run.machine.mode == STOPPED and of(out, Exit)
 
 
 def test_explore_goal_reached_then_search_again():
@@ -214,7 +240,8 @@ def test_ended_and_lost_explores_last_room_then_stops_after_searching_it():
     run.step(1.0, goal=KITCHEN)
     run.step(3.5, goal=END)
     now, out = rotate_full_turn(run, 3.5, goal=END)
-    assert run.machine.mode == EXPLORE and of(out, SendGoal)[0].pose.x == pytest.approx(3.0)
+    assert run.machine.mode == EXPLORE
+    assert distance(of(out, SendGoal)[0].pose, Pose2D(3.0, -3.5, 0)) == pytest.approx(0.8)
     run.nav = NAV_SUCCEEDED
     run.step(now + 5, goal=END)
     assert run.machine.mode == ROTATE_SEARCH

@@ -1,0 +1,9 @@
+# fiducial_broadcaster: /fiducial_transforms -> tf camera_rgb_optical_frame -> fiducial_marker,
+# stamped with the image's stamp (never now()).
+marker_id: 0                 # id published as child_frame; -1: the first detection of any id
+child_frame: fiducial_marker # the course's frame name
+per_id_frames: true          # also publish fiducial_<id> for every detection
+camera_frame: follower_tf/camera_rgb_optical_frame  # parent when the message has no frame_id
+map_frame: map
+report_rate: 1.0             # (Hz, sim time) log map -> child_frame and publish
+                             #   ~marker_in_map (PoseStamped); 0 disables

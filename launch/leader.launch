@@ -1,0 +1,22 @@
+<launch>
+  <!-- The leader's tour (leader) and its ArUco marker (spawn_marker_on_robot).
+       Needs the world simulator and the leader's move_base (navigation) running. -->
+  <arg name="waypoint_file" default="$(find leader_follower)/config/waypoints/small_house.yaml"/>
+  <arg name="spawn_marker" default="true"/>
+  <arg name="start_delay" default="2.0"/>
+  <arg name="continue_after_abort" default="true"/>
+  <param name="/use_sim_time" value="true"/>
+
+  <node if="$(arg spawn_marker)" pkg="leader_follower" type="spawn_marker_on_robot"
+        name="spawn_marker" output="screen">
+    <rosparam command="load" file="$(find leader_follower)/config/spawn_marker_on_robot.yaml"/>
+    <param name="robot" value="leader"/>
+  </node>
+
+  <node pkg="leader_follower" type="leader" name="leader" output="screen">
+    <rosparam command="load" file="$(find leader_follower)/config/leader.yaml"/>
+    <param name="waypoint_file" value="$(arg waypoint_file)"/>
+    <param name="start_delay" value="$(arg start_delay)"/>
+    <param name="continue_after_abort" value="$(arg continue_after_abort)"/>
+  </node>
+</launch>

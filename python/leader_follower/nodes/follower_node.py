@@ -1,0 +1,171 @@
+"""follower: follows the leader's marker with move_base goals (FollowerMachine does the logic)."""
+import actionlib
+import rospy
+import tf2_ros
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import Twist
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+
+from leader_follower import goal_geometry as geo
+from leader_follower.follower_machine import FollowerMachine
+from leader_follower.follower_types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED,
+                                            CancelGoal, Exit, FollowerParams, Inputs,
+                                            ModeChange, Note, SendGoal, Velocity)
+from leader_follower.leader_goal import parse_leader_goal
+from leader_follower.marker_layout import course_layout
+from leader_follower.msg import FollowerMode, MissionState
+from leader_follower.nodes.common import dataclass_params, main_exit, private
+from leader_follower.transforms import quaternion_from_yaw
+
+HEADING_SOURCES = ('marker', 'tf')
+ACTIVE = (GoalStatus.PENDING, GoalStatus.ACTIVE)
+
+
+def transform_parts(stamped):
+    t, r = stamped.transform.translation, stamped.transform.rotation
+    return (t.x, t.y, t.z), (r.x, r.y, r.z, r.w)
+
+
+class FollowerNode:
+    def __init__(self):
+        where = 'follower'
+        self.params = dataclass_params(FollowerParams, where).validate(where)
+        self.map_frame = private('map_frame', 'map', where)
+        self.base_frame = private('base_frame', 'follower_tf/base_footprint', where)
+        self.marker_frame = private('marker_frame', 'fiducial_marker', where)
+        self.heading_source = private('heading_source', 'marker', where)
+        self.leader_frame = private('leader_frame', 'leader_tf/base_link', where)
+        self.rate = private('rate', 10.0, where)
+        self.server_timeout = private('server_timeout', 30.0, where)
+        action = private('move_base_action', '/follower/move_base', where)
+        self.layout = course_layout(
+            robot=private('leader', 'leader', where),
+            height=private('marker_height', 0.30, where),
+            front_x=private('marker_front_x', -0.04, where),
+            back_x=private('marker_back_x', -0.05, where))
+        if self.heading_source not in HEADING_SOURCES:
+            raise ValueError('follower: ~heading_source = %r must be one of %s'
+                             % (self.heading_source, ', '.join(HEADING_SOURCES)))
+        if self.rate <= 0:
+            raise ValueError('follower: ~rate = %r must be positive (Hz, sim time)' % self.rate)
+        self.buffer = tf2_ros.Buffer()
+        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.client = actionlib.SimpleActionClient(action, MoveBaseAction)
+        self.cmd_pub = rospy.Publisher('/follower/cmd_vel', Twist, queue_size=1)
+        self.mode_pub = rospy.Publisher('/follower/mode', FollowerMode, queue_size=1, latch=True)
+        self.mission_ended = False
+        rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
+        self.goal_sent = False
+        self.leader = None
+        self.detection_stamp = None
+        self.bad_goal_value = None
+        self.machine = None
+
+    def run(self):
+        while not rospy.is_shutdown() and rospy.get_time() == 0:
+            rospy.sleep(0.05)  # no /clock yet
+        if not self.client.wait_for_server(rospy.Duration(self.server_timeout)):
+            rospy.logwarn('follower: no move_base action server yet; goals wait for it')
+        self.machine = FollowerMachine(self.params, rospy.get_time())
+        self.publish_mode(self.machine.mode, self.machine.reason)
+        rospy.loginfo('follower: mode %s: %s', self.machine.mode, self.machine.reason)
+        rospy.Timer(rospy.Duration(1.0 / self.rate), self.tick)
+        rospy.spin()
+        return 0
+
+    def on_mission_state(self, state):
+        self.mission_ended = state.ended
+
+    def lookup(self, target, source):
+        try:
+            return self.buffer.lookup_transform(target, source, rospy.Time(0))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                tf2_ros.ExtrapolationException):
+            return None
+
+    def observe_leader(self):
+        marker = self.lookup(self.map_frame, self.marker_frame)
+        if marker is None or marker.header.stamp.to_sec() == self.detection_stamp:
+            return
+        translation, rotation = transform_parts(marker)
+        previous = self.leader.yaw if self.leader is not None else None
+        try:
+            leader, _ = geo.leader_from_marker(translation, rotation, self.layout, previous)
+        except ValueError as error:
+            rospy.logwarn_throttle(5.0, 'follower: marker ignored: %s' % error)
+            return
+        if self.heading_source == 'tf':
+            truth = self.lookup(self.map_frame, self.leader_frame)
+            if truth is not None:
+                leader = leader._replace(yaw=geo.pose2d_from_transform(*transform_parts(truth)).yaw)
+        self.leader, self.detection_stamp = leader, marker.header.stamp.to_sec()
+
+    def leader_goal(self):
+        value = rospy.get_param_cached('/leader_goal', None)
+        try:
+            return parse_leader_goal(value)
+        except ValueError as error:
+            if value != self.bad_goal_value:
+                rospy.logwarn('follower: ignoring %s', error)
+                self.bad_goal_value = value
+            return None
+
+    def nav_status(self):
+        if not self.goal_sent:
+            return NAV_IDLE
+        state = self.client.get_state()
+        if state in ACTIVE:
+            return NAV_ACTIVE
+        return NAV_SUCCEEDED if state == GoalStatus.SUCCEEDED else NAV_FAILED
+
+    def tick(self, _event):
+        if rospy.is_shutdown():
+            return
+        self.observe_leader()
+        base = self.lookup(self.map_frame, self.base_frame)
+        follower = geo.pose2d_from_transform(*transform_parts(base)) if base else None
+        inputs = Inputs(rospy.get_time(), follower, self.leader, self.detection_stamp,
+                        self.leader_goal(), self.mission_ended, self.nav_status())
+        for command in self.machine.step(inputs):
+            self.apply(command)
+
+    def apply(self, command):
+        if isinstance(command, SendGoal):
+            self.send_goal(command.pose)
+            rospy.logdebug('follower: goal (%.2f, %.2f, %.2f): %s', *command.pose, command.reason)
+        elif isinstance(command, CancelGoal):
+            if self.goal_sent:
+                self.client.cancel_goal()
+            self.goal_sent = False
+        elif isinstance(command, Velocity):
+            twist = Twist()
+            twist.linear.x, twist.angular.z = command.linear, command.angular
+            self.cmd_pub.publish(twist)
+        elif isinstance(command, ModeChange):
+            rospy.loginfo('follower: mode %s -> %s: %s', command.previous, command.mode,
+                          command.reason)
+            self.publish_mode(command.mode, command.reason)
+        elif isinstance(command, Note):
+            rospy.loginfo('follower: %s', command.text)
+        elif isinstance(command, Exit):
+            rospy.loginfo(command.message)
+            rospy.signal_shutdown(command.message)
+
+    def send_goal(self, pose):
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = self.map_frame
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = pose.x, pose.y
+        o = goal.target_pose.pose.orientation
+        o.x, o.y, o.z, o.w = quaternion_from_yaw(pose.yaw)
+        self.client.send_goal(goal)
+        self.goal_sent = True
+
+    def publish_mode(self, mode, reason):
+        msg = FollowerMode(mode=mode, reason=reason)
+        msg.header.stamp = rospy.Time.now()
+        self.mode_pub.publish(msg)
+
+
+def main():
+    main_exit('follower', FollowerNode)

@@ -1,0 +1,90 @@
+"""leader: drives the leader to each room of the waypoint file and announces the tour."""
+import actionlib
+import rospy
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import Pose, Quaternion
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+
+from leader_follower.leader_tour import run_tour
+from leader_follower.msg import MissionState
+from leader_follower.nodes.common import main_exit, private, required
+from leader_follower.waypoints import load_waypoints
+
+STATE_NAMES = {v: k for k, v in vars(GoalStatus).items() if isinstance(v, int) and k.isupper()}
+LOGGERS = {'info': rospy.loginfo, 'warn': rospy.logwarn}
+
+
+class LeaderNode:
+    def __init__(self):
+        where = 'leader'
+        self.rooms = load_waypoints(required('waypoint_file', where), warn=rospy.logwarn)
+        self.action = private('move_base_action', '/leader/move_base', where)
+        self.map_frame = private('map_frame', 'map', where)
+        self.continue_after_abort = private('continue_after_abort', True, where)
+        self.goal_timeout = private('goal_timeout', 600.0, where)
+        self.server_timeout = private('server_timeout', 60.0, where)
+        self.start_delay = private('start_delay', 2.0, where)
+        self.exit_when_done = private('exit_when_done', False, where)
+        self.state_pub = rospy.Publisher('/leader/mission_state', MissionState, queue_size=1,
+                                         latch=True)
+        self.client = actionlib.SimpleActionClient(self.action, MoveBaseAction)
+
+    def run(self):
+        names = ', '.join(r.name for r in self.rooms)
+        rospy.loginfo('leader: %d rooms: %s', len(self.rooms), names)
+        if not self.client.wait_for_server(rospy.Duration(self.server_timeout)):
+            if rospy.is_shutdown():
+                return 0
+            rospy.logfatal('leader: no move_base action server at %s within %.0f s (sim time): '
+                           'is navigation running?', self.action, self.server_timeout)
+            return 1
+        if self.start_delay > 0:
+            rospy.sleep(self.start_delay)
+        run_tour(self.rooms, self.navigate, self.announce, self.log, self.continue_after_abort,
+                 rospy.is_shutdown)
+        if not self.exit_when_done and not rospy.is_shutdown():
+            rospy.spin()  # keeps the latched end state available to late subscribers
+        return 0
+
+    @staticmethod
+    def log(level, text):
+        LOGGERS[level]('leader: ' + text)
+
+    def announce(self, room, index, value):
+        rospy.set_param('/leader_goal', value)
+        state = MissionState(room=value[0], ended=room is None, room_index=index,
+                             room_count=len(self.rooms))
+        state.header.stamp = rospy.Time.now()
+        state.header.frame_id = self.map_frame
+        state.goal = self.pose(room) if room is not None else Pose(orientation=Quaternion(w=1.0))
+        self.state_pub.publish(state)
+
+    @staticmethod
+    def pose(room):
+        pose = Pose()
+        pose.position.x, pose.position.y, pose.position.z = room.position
+        o = pose.orientation
+        o.x, o.y, o.z, o.w = room.orientation
+        return pose
+
+    def navigate(self, room):
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = self.map_frame
+        goal.target_pose.header.stamp = rospy.Time.now()
+        goal.target_pose.pose = self.pose(room)
+        self.client.send_goal(goal)
+        timeout = rospy.Duration(self.goal_timeout if self.goal_timeout > 0 else 0)
+        if not self.client.wait_for_result(timeout):
+            self.client.cancel_goal()
+            if rospy.is_shutdown():
+                return False, 'shut down'
+            return False, 'no result within %.0f s (sim time); goal cancelled' % self.goal_timeout
+        state = self.client.get_state()
+        if state == GoalStatus.SUCCEEDED:
+            return True, ''
+        text = self.client.get_goal_status_text()
+        return False, '%s%s' % (STATE_NAMES.get(state, str(state)), ': ' + text if text else '')
+
+
+def main():
+    main_exit('leader', LeaderNode)

@@ -1,0 +1,67 @@
+"""teleop_key: drive a robot from the keyboard (turtlebot3_teleop_key's keys)."""
+import select
+import sys
+import termios
+import tty
+
+import rospy
+from geometry_msgs.msg import Twist
+
+from leader_follower.nodes.common import private
+from leader_follower.teleop_keys import QUIT_KEYS, TeleopKeys
+
+
+class TeleopKeyNode:
+    def __init__(self):
+        where = 'teleop_key'
+        self.keys = TeleopKeys(max_linear=private('max_linear', 0.26, where),
+                               max_angular=private('max_angular', 1.82, where),
+                               linear_step=private('linear_step', 0.01, where),
+                               angular_step=private('angular_step', 0.1, where))
+        self.rate = private('rate', 10.0, where)
+        if self.rate <= 0:
+            raise ValueError('teleop_key: ~rate = %r must be positive (Hz, sim time)' % self.rate)
+        self.pub = rospy.Publisher(private('cmd_vel_topic', '/leader/cmd_vel', where), Twist,
+                                   queue_size=1)
+
+    def publish(self, _event=None):
+        twist = Twist()
+        twist.linear.x, twist.angular.z = self.keys.linear, self.keys.angular
+        self.pub.publish(twist)
+
+    def run(self, stream=sys.stdin):
+        saved = termios.tcgetattr(stream)
+        print(self.keys.help())
+        rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish)
+        try:
+            tty.setraw(stream.fileno())
+            while not rospy.is_shutdown():
+                ready, _, _ = select.select([stream], [], [], 0.1)
+                if not ready:
+                    continue
+                key = stream.read(1)
+                if key in QUIT_KEYS:
+                    break
+                if self.keys.press(key):
+                    sys.stdout.write(self.keys.status() + '\r\n')
+                    self.publish()
+        finally:
+            termios.tcsetattr(stream, termios.TCSADRAIN, saved)
+            self.keys.press(' ')
+            self.publish()
+        return 0
+
+
+def main():
+    if not sys.stdin.isatty():
+        sys.stderr.write('teleop_key: needs a terminal to read keys from, and stdin is not one.\n'
+                         'Run it in a terminal: rosrun leader_follower teleop_key\n'
+                         '(from roslaunch: launch-prefix="xterm -e").\n')
+        sys.exit(1)
+    rospy.init_node('teleop_key')
+    try:
+        node = TeleopKeyNode()
+    except ValueError as error:
+        rospy.logfatal(str(error))
+        sys.exit(1)
+    sys.exit(node.run())
