@@ -50,6 +50,8 @@
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>ffmpeg</exec_depend>
+  <exec_depend>topic_tools</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
   <exec_depend>roslaunch</exec_depend>
 
   <test_depend>rostest</test_depend>
