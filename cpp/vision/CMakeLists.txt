@@ -30,6 +30,20 @@ install(TARGETS leader_follower_renderer leader_follower_detector
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
+# The ROS edge: both nodelets in one library; each node loads its nodelet in-process.
+add_library(leader_follower_vision_nodelets ros/camera_nodelet.cpp ros/aruco_detect_nodelet.cpp)
+lf_add_ros_target(leader_follower_vision_nodelets)
+target_link_libraries(leader_follower_vision_nodelets leader_follower_renderer
+  leader_follower_detector opencv_aruco)
+foreach(node camera aruco_detect)
+  add_executable(${node} ros/${node}_node.cpp)
+  lf_add_ros_target(${node})
+endforeach()
+install(TARGETS leader_follower_vision_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS camera aruco_detect RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 lf_add_python_module(_vision SOURCES python_module.cpp
   LIBS leader_follower_renderer leader_follower_detector)
 

@@ -82,15 +82,18 @@ cv::Mat photograph(const std::vector<Printed>& markers, const PinholeCamera& cam
   return photo;
 }
 
-// OpenCV's own detector with its default parameters, through either API generation.
+// OpenCV's own detector with its sub-pixel refinement in a window of half a module (3 px),
+// through either API generation.
 std::vector<std::vector<cv::Point2f>> openCvCorners(const cv::Mat& grey, std::vector<int>* ids) {
   std::vector<std::vector<cv::Point2f>> corners;
 #if CV_VERSION_MAJOR > 4 || (CV_VERSION_MAJOR == 4 && CV_VERSION_MINOR >= 7)
   cv::aruco::ArucoDetector(cv::aruco::getPredefinedDictionary(0))
       .detectMarkers(grey, corners, *ids);
 #else
-  cv::aruco::detectMarkers(grey, cv::aruco::getPredefinedDictionary(0), corners, *ids,
-                           cv::aruco::DetectorParameters::create());
+  auto params = cv::aruco::DetectorParameters::create();
+  params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  params->cornerRefinementWinSize = 3;
+  cv::aruco::detectMarkers(grey, cv::aruco::getPredefinedDictionary(0), corners, *ids, params);
 #endif
   return corners;
 }

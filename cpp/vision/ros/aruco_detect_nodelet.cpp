@@ -1,0 +1,190 @@
+#include <cv_bridge/cv_bridge.h>
+#include <leader_follower/FiducialArray.h>
+#include <leader_follower/FiducialTransformArray.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include <memory>
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "leader_follower/vision/detector.hpp"
+
+namespace leader_follower {
+namespace vision {
+
+// aruco_detect's node: same topics, parameters and message fields; the pose maths is in
+// FiducialDetector.
+class ArucoDetectNodelet : public nodelet::Nodelet {
+ public:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    DetectorConfig config;
+    config.dictionary = pnh.param("dictionary", 7);
+    config.fiducial_len = pnh.param("fiducial_len", 0.14);
+    config.do_pose_estimation = pnh.param("do_pose_estimation", true);
+    config.track_regions = pnh.param("track_regions", true);
+    publish_images_ = pnh.param("publish_images", false);
+    try {
+      config.ignore_fiducials =
+          parseIgnoreFiducials(pnh.param<std::string>("ignore_fiducials", ""));
+      config.fiducial_len_override =
+          parseFiducialLenOverride(pnh.param<std::string>("fiducial_len_override", ""));
+      detector_ = std::make_unique<FiducialDetector>(config);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("aruco_detect: %s; not detecting", e.what());
+      return;
+    }
+    vertices_pub_ = nh.advertise<FiducialArray>("/fiducial_vertices", 1);
+    transforms_pub_ = nh.advertise<FiducialTransformArray>("/fiducial_transforms", 1);
+    if (publish_images_) images_pub_ = nh.advertise<sensor_msgs::Image>("/fiducial_images", 1);
+    info_sub_ = nh.subscribe("/camera_info", 1, &ArucoDetectNodelet::onInfo, this);
+    image_sub_ = nh.subscribe("/camera", 1, &ArucoDetectNodelet::onImage, this,
+                              ros::TransportHints().tcpNoDelay());
+    NODELET_INFO("aruco_detect: dictionary %d, fiducial_len %.3f m, listening on %s",
+                 config.dictionary, config.fiducial_len, image_sub_.getTopic().c_str());
+  }
+
+ private:
+  void onInfo(const sensor_msgs::CameraInfoConstPtr& info) {
+    if (info->K[0] == 0.0 || info->K[4] == 0.0) {
+      NODELET_WARN_THROTTLE(5.0, "aruco_detect: CameraInfo has invalid intrinsics (K all zeros)");
+      return;
+    }
+    camera_.width = info->width;
+    camera_.height = info->height;
+    camera_.fx = info->K[0];
+    camera_.cx = info->K[2];
+    camera_.fy = info->K[4];
+    camera_.cy = info->K[5];
+    camera_.distortion = {0, 0, 0, 0, 0};
+    for (size_t i = 0; i < std::min<size_t>(5, info->D.size()); ++i)
+      camera_.distortion[i] = info->D[i];
+    info_frame_ = info->header.frame_id;
+    have_info_ = true;
+  }
+
+  // The image without a copy for the encodings a camera sends; through cv_bridge otherwise.
+  cv::Mat view(const sensor_msgs::ImageConstPtr& msg, bool* bgr, cv_bridge::CvImageConstPtr* keep) {
+    namespace enc = sensor_msgs::image_encodings;
+    *bgr = msg->encoding == enc::BGR8 || msg->encoding == enc::BGRA8;
+    if (msg->encoding == enc::MONO8 || msg->encoding == enc::RGB8 || msg->encoding == enc::BGR8 ||
+        msg->encoding == enc::RGBA8 || msg->encoding == enc::BGRA8) {
+      *keep = cv_bridge::toCvShare(msg);
+      return (*keep)->image;
+    }
+    *bgr = true;
+    *keep = cv_bridge::toCvShare(msg, enc::BGR8);
+    return (*keep)->image;
+  }
+
+  void onImage(const sensor_msgs::ImageConstPtr& msg) {
+    std::vector<FiducialDetection> found;
+    bool bgr = false;
+    cv_bridge::CvImageConstPtr keep;
+    cv::Mat image;
+    const bool pose = detector_->config().do_pose_estimation && have_info_;
+    try {
+      image = view(msg, &bgr, &keep);
+      found = detector_->detect(image, pose ? &camera_ : nullptr, msg->header.stamp.toSec(), bgr);
+    } catch (const std::exception& e) {
+      NODELET_ERROR_THROTTLE(5.0, "aruco_detect: cannot use the image (%s): %s",
+                             msg->encoding.c_str(), e.what());
+      return;
+    }
+    std_msgs::Header header = msg->header;
+    if (header.frame_id.empty()) header.frame_id = info_frame_;
+    auto vertices = boost::make_shared<FiducialArray>();
+    vertices->header = header;
+    vertices->image_seq = msg->header.seq;
+    for (const FiducialDetection& d : found) {
+      Fiducial f;
+      f.fiducial_id = d.id;
+      f.x0 = d.corners[0].x, f.y0 = d.corners[0].y, f.x1 = d.corners[1].x, f.y1 = d.corners[1].y;
+      f.x2 = d.corners[2].x, f.y2 = d.corners[2].y, f.x3 = d.corners[3].x, f.y3 = d.corners[3].y;
+      vertices->fiducials.push_back(f);
+    }
+    vertices_pub_.publish(vertices);
+    if (detector_->config().do_pose_estimation) {
+      if (!have_info_) {
+        NODELET_ERROR_THROTTLE(5.0, "aruco_detect: no camera intrinsics yet (camera_info)");
+      } else {
+        transforms_pub_.publish(transforms(found, header, msg->header.seq));
+      }
+    }
+    if (publish_images_) publishImage(image, bgr, found, header);
+  }
+
+  FiducialTransformArrayPtr transforms(const std::vector<FiducialDetection>& found,
+                                       const std_msgs::Header& header, uint32_t seq) const {
+    auto out = boost::make_shared<FiducialTransformArray>();
+    out->header = header;
+    out->image_seq = seq;
+    for (const FiducialDetection& d : found) {
+      if (!d.has_pose) continue;
+      FiducialTransform t;
+      t.fiducial_id = d.id;
+      t.transform.translation.x = d.translation.x();
+      t.transform.translation.y = d.translation.y();
+      t.transform.translation.z = d.translation.z();
+      t.transform.rotation.x = d.rotation.x();
+      t.transform.rotation.y = d.rotation.y();
+      t.transform.rotation.z = d.rotation.z();
+      t.transform.rotation.w = d.rotation.w();
+      t.image_error = d.image_error;
+      t.object_error = d.object_error;
+      t.fiducial_area = d.fiducial_area;
+      out->transforms.push_back(t);
+    }
+    return out;
+  }
+
+  void publishImage(const cv::Mat& image, bool bgr, const std::vector<FiducialDetection>& found,
+                    const std_msgs::Header& header) {
+    cv::Mat drawn;
+    if (image.channels() == 1)
+      cv::cvtColor(image, drawn, cv::COLOR_GRAY2BGR);
+    else if (image.channels() == 4)
+      cv::cvtColor(image, drawn, bgr ? cv::COLOR_BGRA2BGR : cv::COLOR_RGBA2BGR);
+    else if (bgr)
+      drawn = image.clone();
+    else
+      cv::cvtColor(image, drawn, cv::COLOR_RGB2BGR);
+    std::vector<std::vector<cv::Point2f>> corners;
+    std::vector<int> ids;
+    for (const FiducialDetection& d : found) {
+      corners.emplace_back(d.corners.begin(), d.corners.end());
+      ids.push_back(d.id);
+    }
+    if (!ids.empty()) cv::aruco::drawDetectedMarkers(drawn, corners, ids);
+    const cv::Matx33d k(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
+    for (const FiducialDetection& d : found) {
+      if (!d.has_pose) continue;
+      const Eigen::AngleAxisd aa(d.rotation);
+      const cv::Vec3d rvec(aa.axis().x() * aa.angle(), aa.axis().y() * aa.angle(),
+                           aa.axis().z() * aa.angle());
+      const cv::Vec3d tvec(d.translation.x(), d.translation.y(), d.translation.z());
+      cv::drawFrameAxes(drawn, k, camera_.distortion, rvec, tvec,
+                        static_cast<float>(detector_->config().fiducial_len));
+    }
+    images_pub_.publish(cv_bridge::CvImage(header, "bgr8", drawn).toImageMsg());
+  }
+
+  std::unique_ptr<FiducialDetector> detector_;
+  PinholeCamera camera_;
+  bool have_info_ = false;
+  bool publish_images_ = false;
+  std::string info_frame_;
+  ros::Publisher vertices_pub_, transforms_pub_, images_pub_;
+  ros::Subscriber info_sub_, image_sub_;
+};
+
+}  // namespace vision
+}  // namespace leader_follower
+
+PLUGINLIB_EXPORT_CLASS(leader_follower::vision::ArucoDetectNodelet, nodelet::Nodelet)

@@ -1,0 +1,38 @@
+<launch>
+  <!-- The follower's camera and ArUco detector in one nodelet manager, so the rendered image
+       reaches the detector as a shared pointer, without a copy or serialisation.
+       world: a world file name under config/worlds/ (without .yaml) or a path to one. -->
+  <arg name="robot" default="follower"/>
+  <arg name="world" default="small_house"/>
+  <arg name="world_file" default="$(eval world if world.endswith('.yaml') else find('leader_follower') + '/config/worlds/' + world + '.yaml')"/>
+  <arg name="width" default="640"/>
+  <arg name="height" default="480"/>
+  <arg name="rate" default="30.0"/>
+  <arg name="dictionary" default="0"/>
+  <arg name="fiducial_len" default="0.15"/>
+  <arg name="publish_images" default="false"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <group ns="$(arg robot)">
+    <node pkg="nodelet" type="nodelet" name="vision_manager" args="manager" output="screen"
+          required="true"/>
+    <node pkg="nodelet" type="nodelet" name="camera" output="screen" required="true"
+          args="load leader_follower/Camera vision_manager">
+      <rosparam command="load" file="$(find leader_follower)/config/camera.yaml"/>
+      <param name="world_file" value="$(arg world_file)"/>
+      <param name="robot" value="$(arg robot)"/>
+      <param name="width" value="$(arg width)"/>
+      <param name="height" value="$(arg height)"/>
+      <param name="rate" value="$(arg rate)"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="aruco_detect" output="screen" required="true"
+          args="load leader_follower/ArucoDetect vision_manager">
+      <rosparam command="load" file="$(find leader_follower)/config/aruco_detect.yaml"/>
+      <param name="dictionary" value="$(arg dictionary)"/>
+      <param name="fiducial_len" value="$(arg fiducial_len)"/>
+      <param name="publish_images" value="$(arg publish_images)"/>
+      <remap from="/camera" to="/$(arg robot)/camera/rgb/image_raw"/>
+      <remap from="/camera_info" to="/$(arg robot)/camera/rgb/camera_info"/>
+    </node>
+  </group>
+</launch>
