@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""Checks spawn_marker_on_robot, room_service and fiducial_broadcaster on a running world."""
+import math
+import os
+import subprocess
+import time
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+import tf2_ros
+
+from leader_follower.msg import FiducialTransform, FiducialTransformArray, WorldState
+from leader_follower.srv import RecordRoom
+from leader_follower.transforms import rotation_matrix
+from leader_follower.waypoints import load_waypoints
+
+WAIT = 30.0  # s, wall
+
+
+def wait_for(condition, what):
+    deadline = time.monotonic() + WAIT
+    while time.monotonic() < deadline and not rospy.is_shutdown():
+        value = condition()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError('timed out waiting for ' + what)
+
+
+class MissionTools(unittest.TestCase):
+    def test_marker_plates_attached_as_the_course(self):
+        plates = {}
+
+        def on_state(msg):
+            plates.update({p.name: p for p in msg.plates})
+        rospy.Subscriber('/world/state', WorldState, on_state)
+        wait_for(lambda: len(plates) == 2, 'two plates in /world/state')
+        for name, x, yaw in (('leader_marker_front', -0.04, 0.0),
+                             ('leader_marker_back', -0.05, math.pi)):
+            plate = plates[name]
+            self.assertEqual(plate.parent_frame, 'leader_tf/base_footprint')
+            self.assertEqual((plate.dictionary, plate.marker_id), (0, 0))
+            self.assertAlmostEqual(plate.size, 0.15)
+            self.assertAlmostEqual(plate.border, 0.05)
+            p, o = plate.offset.position, plate.offset.orientation
+            np.testing.assert_allclose((p.x, p.y, p.z), (x, 0.0, 0.30), atol=1e-9)
+            axes = rotation_matrix((o.x, o.y, o.z, o.w))
+            np.testing.assert_allclose(axes[:, 2], (math.cos(yaw), math.sin(yaw), 0), atol=1e-9)
+            np.testing.assert_allclose(axes[:, 1], (0, 0, 1), atol=1e-9)
+
+    def test_spawner_says_when_the_service_is_missing(self):
+        result = subprocess.run(
+            ['rosrun', 'leader_follower', 'spawn_marker_on_robot', '__name:=spawn_missing',
+             '_service:=/world/no_such_service', '_service_timeout:=1.0'],
+            capture_output=True, text=True, timeout=60)
+        self.assertEqual(result.returncode, 1)
+        output = result.stdout + result.stderr
+        self.assertIn('the service /world/no_such_service did not appear within 1 s', output)
+        self.assertNotIn('Traceback', output)
+
+    def test_room_service_records_rooms_in_order(self):
+        path = rospy.get_param('~rooms')
+        if os.path.exists(path):
+            os.remove(path)
+        rospy.wait_for_service('/room_service', WAIT)
+        record = rospy.ServiceProxy('/room_service', RecordRoom)
+        for name in ('kitchen', 'bedroom', 'kitchen'):
+            answer = record(name)
+            self.assertTrue(answer.success, answer.message)
+        rooms = load_waypoints(path)
+        self.assertEqual([r.name for r in rooms], ['kitchen', 'bedroom'])
+        self.assertAlmostEqual(rooms[0].position[0], 2.0, delta=0.05)  # leader's start
+        self.assertAlmostEqual(rooms[0].position[1], 1.0, delta=0.05)
+        for bad, message in (('end', 'reserved'), ('living room', 'not allowed')):
+            answer = record(bad)
+            self.assertFalse(answer.success)
+            self.assertIn(message, answer.message)
+        self.assertEqual(len(load_waypoints(path)), 2)
+
+    def test_broadcaster_keeps_the_image_stamp(self):
+        buffer = tf2_ros.Buffer()
+        tf2_ros.TransformListener(buffer)
+        publisher = rospy.Publisher('/fiducial_transforms', FiducialTransformArray,
+                                    queue_size=1, latch=True)
+        wait_for(lambda: rospy.get_time() > 1.0, 'sim time')
+        stamp = rospy.Time.from_sec(rospy.get_time() - 0.5)
+        msg = FiducialTransformArray()
+        msg.header.stamp, msg.header.frame_id = stamp, 'follower_tf/camera_rgb_optical_frame'
+        seen = FiducialTransform(fiducial_id=0)
+        seen.transform.translation.z = 1.5
+        seen.transform.rotation.w = 1.0
+        msg.transforms.append(seen)
+        publisher.publish(msg)
+
+        def stamped():
+            try:
+                return buffer.lookup_transform('follower_tf/camera_rgb_optical_frame',
+                                               'fiducial_marker', rospy.Time(0))
+            except tf2_ros.TransformException:
+                return None
+        t = wait_for(stamped, 'tf fiducial_marker')
+        self.assertEqual(t.header.stamp, stamp)
+        self.assertAlmostEqual(t.transform.translation.z, 1.5)
+
+
+if __name__ == '__main__':
+    rospy.init_node('mission_check_tools')
+    rostest.rosrun('leader_follower', 'mission_check_tools', MissionTools)
