@@ -2,7 +2,8 @@
 """Watches a mission run (stand-in or real world) and checks the follower's behaviour.
 
 ~expect: 'tour' (follow all the way, stop at the end) or 'search' (also lose the marker
-to stale images, rotate&search, explore and re-acquire).
+to stale images, rotate&search, explore and re-acquire); ~rooms: the tour's rooms;
+~wall_limit: s of wall time to wait for the end (below the .test's time-limit).
 """
 import math
 import time
@@ -14,7 +15,6 @@ from nav_msgs.msg import Odometry
 
 from leader_follower.msg import FollowerMode, MissionState, WorldState
 
-WALL_LIMIT = 140.0           # s; the .test's time-limit is a little longer
 MIN_CENTRE_DISTANCE = 0.35   # m; two Waffles touch below about 0.29 m centre to centre
 
 
@@ -46,7 +46,7 @@ class MissionRun(unittest.TestCase):
             self.min_distance = min(self.min_distance, self.distance)
 
     def wait_for_stop(self):
-        deadline = time.monotonic() + WALL_LIMIT
+        deadline = time.monotonic() + rospy.get_param('~wall_limit', 140.0)
         while time.monotonic() < deadline and not rospy.is_shutdown():
             if self.modes and self.modes[-1][0] == 'stopped':
                 return
@@ -55,9 +55,12 @@ class MissionRun(unittest.TestCase):
 
     def test_run(self):
         self.wait_for_stop()
+        rospy.loginfo('mission_check_run: closest %.2f m, final %.2f m apart, %d mode changes',
+                      self.min_distance, self.distance, len(self.modes) - 1)
         names = [mode for mode, _ in self.modes]
         final_reason = self.modes[-1][1]
-        self.assertEqual([r for r, _ in self.rooms], ['east', 'north', 'west', 'end'])
+        rooms = rospy.get_param('~rooms', ['east', 'north', 'faraway', 'west'])
+        self.assertEqual([r for r, _ in self.rooms], rooms + ['end'])
         self.assertTrue(self.rooms[-1][1])
         self.assertEqual(rospy.get_param('/leader_goal'), ['end', []])
         self.assertIn('caught up', final_reason)

@@ -31,6 +31,7 @@ from leader_follower.transforms import (compose, inverse, normalize_angle, quate
 CAMERA = compose(((0.069, -0.047, 0.117), (0, 0, 0, 1)),
                  ((0, 0, 0), quaternion_from_euler(-math.pi / 2, 0, -math.pi / 2)))
 BLOCK_DISTANCE = 0.38  # m, centre to centre, for the stand-in move_base's obstacle stop
+FLOOR_HALF_SIZE = 20.0  # m; goals farther out are aborted, as a planner finds no path
 
 
 def within(periods, now):
@@ -57,6 +58,9 @@ class Robot:
         o = pose.orientation
         self.goal = pose2d_from_transform((pose.position.x, pose.position.y, 0),
                                           (o.x, o.y, o.z, o.w))
+        if max(abs(self.goal.x), abs(self.goal.y)) > FLOOR_HALF_SIZE:
+            self.goal = None
+            self.server.set_aborted(text='goal outside the %.0f m floor' % (2 * FLOOR_HALF_SIZE))
 
     def on_preempt(self):
         self.goal = None

@@ -18,7 +18,6 @@ from leader_follower.nodes.common import dataclass_params, main_exit, private
 from leader_follower.transforms import quaternion_from_yaw
 
 HEADING_SOURCES = ('marker', 'tf')
-ACTIVE = (GoalStatus.PENDING, GoalStatus.ACTIVE)
 
 
 def transform_parts(stamped):
@@ -50,12 +49,14 @@ class FollowerNode:
             raise ValueError('follower: ~rate = %r must be positive (Hz, sim time)' % self.rate)
         self.buffer = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.buffer)
-        self.client = actionlib.SimpleActionClient(action, MoveBaseAction)
+        # ActionClient, not SimpleActionClient: replacing goals often makes the simple client log
+        # errors about transitions of the goal it dropped.
+        self.client = actionlib.ActionClient(action, MoveBaseAction)
         self.cmd_pub = rospy.Publisher('/follower/cmd_vel', Twist, queue_size=1)
         self.mode_pub = rospy.Publisher('/follower/mode', FollowerMode, queue_size=1, latch=True)
         self.mission_ended = False
         rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
-        self.goal_sent = False
+        self.handle = None
         self.leader = None
         self.detection_stamp = None
         self.bad_goal_value = None
@@ -111,12 +112,12 @@ class FollowerNode:
             return None
 
     def nav_status(self):
-        if not self.goal_sent:
+        if self.handle is None:
             return NAV_IDLE
-        state = self.client.get_state()
-        if state in ACTIVE:
+        if self.handle.get_comm_state() != actionlib.CommState.DONE:
             return NAV_ACTIVE
-        return NAV_SUCCEEDED if state == GoalStatus.SUCCEEDED else NAV_FAILED
+        succeeded = self.handle.get_goal_status() == GoalStatus.SUCCEEDED
+        return NAV_SUCCEEDED if succeeded else NAV_FAILED
 
     def tick(self, _event):
         if rospy.is_shutdown():
@@ -134,9 +135,9 @@ class FollowerNode:
             self.send_goal(command.pose)
             rospy.logdebug('follower: goal (%.2f, %.2f, %.2f): %s', *command.pose, command.reason)
         elif isinstance(command, CancelGoal):
-            if self.goal_sent:
-                self.client.cancel_goal()
-            self.goal_sent = False
+            if self.handle is not None:
+                self.handle.cancel()
+            self.handle = None
         elif isinstance(command, Velocity):
             twist = Twist()
             twist.linear.x, twist.angular.z = command.linear, command.angular
@@ -158,8 +159,7 @@ class FollowerNode:
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = pose.x, pose.y
         o = goal.target_pose.pose.orientation
         o.x, o.y, o.z, o.w = quaternion_from_yaw(pose.yaw)
-        self.client.send_goal(goal)
-        self.goal_sent = True
+        self.handle = self.client.send_goal(goal)
 
     def publish_mode(self, mode, reason):
         msg = FollowerMode(mode=mode, reason=reason)

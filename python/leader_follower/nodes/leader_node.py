@@ -27,7 +27,8 @@ class LeaderNode:
         self.exit_when_done = private('exit_when_done', False, where)
         self.state_pub = rospy.Publisher('/leader/mission_state', MissionState, queue_size=1,
                                          latch=True)
-        self.client = actionlib.SimpleActionClient(self.action, MoveBaseAction)
+        # ActionClient: SimpleActionClient races its own goal handle (logs 'not tracking').
+        self.client = actionlib.ActionClient(self.action, MoveBaseAction)
 
     def run(self):
         names = ', '.join(r.name for r in self.rooms)
@@ -72,17 +73,18 @@ class LeaderNode:
         goal.target_pose.header.frame_id = self.map_frame
         goal.target_pose.header.stamp = rospy.Time.now()
         goal.target_pose.pose = self.pose(room)
-        self.client.send_goal(goal)
-        timeout = rospy.Duration(self.goal_timeout if self.goal_timeout > 0 else 0)
-        if not self.client.wait_for_result(timeout):
-            self.client.cancel_goal()
-            if rospy.is_shutdown():
-                return False, 'shut down'
-            return False, 'no result within %.0f s (sim time); goal cancelled' % self.goal_timeout
-        state = self.client.get_state()
+        handle = self.client.send_goal(goal)
+        deadline = rospy.get_time() + self.goal_timeout
+        while handle.get_comm_state() != actionlib.CommState.DONE:
+            if self.goal_timeout > 0 and rospy.get_time() > deadline:
+                handle.cancel()
+                return False, 'no result within %.0f s (sim time); goal cancelled' \
+                    % self.goal_timeout
+            rospy.sleep(0.1)
+        state = handle.get_goal_status()
         if state == GoalStatus.SUCCEEDED:
             return True, ''
-        text = self.client.get_goal_status_text()
+        text = handle.get_goal_status_text()
         return False, '%s%s' % (STATE_NAMES.get(state, str(state)), ': ' + text if text else '')
 
 
