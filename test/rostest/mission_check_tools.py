@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""Checks spawn_marker_on_robot, room_service and fiducial_broadcaster on a running world."""
+"""Checks spawn_marker_on_robot, room_service, fiducial_broadcaster and teleop_key (in a
+pseudo-terminal) on a running world."""
 import math
 import os
+import pty
 import subprocess
 import time
 import unittest
@@ -10,6 +12,7 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
+from geometry_msgs.msg import Twist
 
 from leader_follower.msg import FiducialTransform, FiducialTransformArray, WorldState
 from leader_follower.srv import RecordRoom
@@ -78,6 +81,28 @@ class MissionTools(unittest.TestCase):
             self.assertFalse(answer.success)
             self.assertIn(message, answer.message)
         self.assertEqual(len(load_waypoints(path)), 2)
+
+    def test_teleop_key_in_a_terminal_drives_and_stops(self):
+        twists = []
+        rospy.Subscriber('/leader/cmd_vel', Twist, twists.append)
+        master, slave = pty.openpty()
+        process = subprocess.Popen(['rosrun', 'leader_follower', 'teleop_key'], stdin=slave,
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        os.close(slave)
+        try:
+            wait_for(lambda: twists, 'teleop_key publishing')
+            os.write(master, b'www')
+            wait_for(lambda: abs(twists[-1].linear.x - 0.03) < 1e-6, 'linear 0.03 m/s')
+            os.write(master, b'a')
+            wait_for(lambda: abs(twists[-1].angular.z - 0.1) < 1e-6, 'angular 0.1 rad/s')
+            os.write(master, b'q')
+            self.assertEqual(process.wait(timeout=WAIT), 0)
+        finally:
+            if process.poll() is None:
+                process.kill()
+            os.close(master)
+        self.assertEqual((twists[-1].linear.x, twists[-1].angular.z), (0.0, 0.0))
+        self.assertNotIn(b'Traceback', process.stdout.read())
 
     def test_broadcaster_keeps_the_image_stamp(self):
         buffer = tf2_ros.Buffer()

@@ -1,4 +1,5 @@
 """teleop_key: drive a robot from the keyboard (turtlebot3_teleop_key's keys)."""
+import os
 import select
 import sys
 import termios
@@ -29,24 +30,26 @@ class TeleopKeyNode:
         twist.linear.x, twist.angular.z = self.keys.linear, self.keys.angular
         self.pub.publish(twist)
 
-    def run(self, stream=sys.stdin):
-        saved = termios.tcgetattr(stream)
+    def run(self, fd=None):
+        fd = sys.stdin.fileno() if fd is None else fd
+        saved = termios.tcgetattr(fd)
         print(self.keys.help())
         rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish)
         try:
-            tty.setraw(stream.fileno())
+            tty.setraw(fd)
             while not rospy.is_shutdown():
-                ready, _, _ = select.select([stream], [], [], 0.1)
+                ready, _, _ = select.select([fd], [], [], 0.1)
                 if not ready:
                     continue
-                key = stream.read(1)
+                # os.read, not sys.stdin.read: a buffered read would hide keys from select()
+                key = os.read(fd, 1).decode('utf-8', 'replace')
                 if key in QUIT_KEYS:
                     break
                 if self.keys.press(key):
                     sys.stdout.write(self.keys.status() + '\r\n')
                     self.publish()
         finally:
-            termios.tcsetattr(stream, termios.TCSADRAIN, saved)
+            termios.tcsetattr(fd, termios.TCSADRAIN, saved)
             self.keys.press(' ')
             self.publish()
         return 0
