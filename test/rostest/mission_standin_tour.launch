@@ -2,6 +2,7 @@
   <!-- The mission nodes on the stand-in world: leader tour, marker, broadcaster, follower. -->
   <arg name="blind_periods" default="[]"/>
   <arg name="stale_periods" default="[]"/>
+  <arg name="heading_source" default="marker"/>
   <arg name="waypoint_file" default="$(find leader_follower)/test/fixtures/waypoints/standin_tour.yaml"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="leader_follower" type="mission_standin_world.py" name="standin_world" output="screen">
@@ -16,5 +17,7 @@
   <include file="$(find leader_follower)/launch/leader.launch">
     <arg name="waypoint_file" value="$(arg waypoint_file)"/>
   </include>
-  <include file="$(find leader_follower)/launch/follower.launch"/>
+  <include file="$(find leader_follower)/launch/follower.launch">
+    <arg name="heading_source" value="$(arg heading_source)"/>
+  </include>
 </launch>
