@@ -6,6 +6,11 @@ detector on those frames. Prints frames per second, detector milliseconds (media
 the machine and the command.
 
     /usr/bin/python3 tools/bench_vision.py [--frames N] [--world config/worlds/small_house.yaml]
+
+With --ros SECONDS it instead listens to a running camera + aruco_detect graph (for example
+test/rostest/vision_pipeline.test's nodes) and prints the latency from each image to the
+/fiducial_transforms carrying its stamp: wall milliseconds between the two arrivals, and the
+sim-time age of the detection (/clock minus its stamp) when it arrives.
 """
 import argparse
 import math
@@ -41,31 +46,79 @@ def scenes(count, start, gap):
         yield [('follower', follower), ('leader', leader)], follower @ mount
 
 
+def cpu_model():
+    try:
+        with open('/proc/cpuinfo') as info:
+            for line in info:
+                if line.startswith('model name'):
+                    return line.split(':', 1)[1].strip()
+    except OSError:
+        pass
+    return platform.machine()
+
+
 def percentile(values, q):
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, int(round(q / 100.0 * (len(ordered) - 1))))]
 
 
 def bench_render(renderer, plates, size, frames, start, gap):
+    """Frames per second of render() (its result discarded, as a publisher would hand it on),
+    and up to 300 of the frames kept for the detector."""
     camera = _vision.PinholeCamera.from_hfov(size[0], size[1], 1.3439)
     poses = list(scenes(frames, start, gap))
-    images = []
-    began = time.perf_counter()
+    began, cpu_began = time.perf_counter(), time.thread_time()
     for robots, camera_in_map in poses:
-        images.append(renderer.render(robots, plates, camera_in_map, camera, 'follower'))
-    elapsed = time.perf_counter() - began
-    return frames / elapsed, images, camera
+        renderer.render(robots, plates, camera_in_map, camera, 'follower')
+    elapsed, cpu = time.perf_counter() - began, time.thread_time() - cpu_began
+    keep = poses[::max(1, len(poses) // 300)]
+    images = [renderer.render(robots, plates, pose, camera, 'follower') for robots, pose in keep]
+    return frames / elapsed, frames / cpu, images, camera
 
 
 def bench_detect(images, camera, track_regions):
     detector = _vision.Detector(dictionary=0, fiducial_len=0.15, track_regions=track_regions)
-    times, seen = [], 0
+    times, cpu_times, seen = [], [], 0
     for i, image in enumerate(images):
-        began = time.perf_counter()
+        began, cpu_began = time.perf_counter(), time.thread_time()
         found = detector.detect(image, camera, 0.033 * i)
         times.append(1000.0 * (time.perf_counter() - began))
+        cpu_times.append(1000.0 * (time.thread_time() - cpu_began))
         seen += bool(found)
-    return statistics.median(times), percentile(times, 95), seen
+    return (statistics.median(times), percentile(times, 95), statistics.median(cpu_times),
+            percentile(cpu_times, 95), seen)
+
+
+def bench_latency(seconds, image_topic):
+    import rospy
+    from fiducial_msgs.msg import FiducialTransformArray
+    from sensor_msgs.msg import Image
+
+    rospy.init_node('bench_vision', anonymous=True)
+    arrivals, wall_ms, sim_ms = {}, [], []
+
+    def on_image(msg):
+        arrivals[msg.header.stamp] = time.perf_counter()
+
+    def on_transforms(msg):
+        began = arrivals.pop(msg.header.stamp, None)
+        if began is not None:
+            wall_ms.append(1000.0 * (time.perf_counter() - began))
+            sim_ms.append(1000.0 * (rospy.Time.now() - msg.header.stamp).to_sec())
+
+    rospy.Subscriber(image_topic, Image, on_image, queue_size=5, tcp_nodelay=True)
+    rospy.Subscriber('/fiducial_transforms', FiducialTransformArray, on_transforms,
+                     queue_size=5, tcp_nodelay=True)
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline and not rospy.is_shutdown():
+        time.sleep(0.1)
+    if not wall_ms:
+        print('no /fiducial_transforms matched an image on %s' % image_topic)
+        return
+    print('latency image -> /fiducial_transforms over %d frames: wall median %.2f ms, P95 %.2f '
+          'ms; sim-time age median %.1f ms, P95 %.1f ms' % (
+              len(wall_ms), statistics.median(wall_ms), percentile(wall_ms, 95),
+              statistics.median(sim_ms), percentile(sim_ms, 95)))
 
 
 def main():
@@ -76,25 +129,34 @@ def main():
     parser.add_argument('--start', type=float, nargs=2, default=(4.0, 1.0),
                         help='follower start (m, map frame)')
     parser.add_argument('--gap', type=float, default=1.0, help='leader ahead of follower (m)')
+    parser.add_argument('--ros', type=float, default=0.0, metavar='SECONDS',
+                        help='measure latency in a running ROS graph for this long instead')
+    parser.add_argument('--image-topic', default='/follower/camera/rgb/image_raw')
     args = parser.parse_args()
+    if args.ros > 0:
+        print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
+        bench_latency(args.ros, args.image_topic)
+        return
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     renderer = _vision.Renderer.from_world_file(args.world)
     plates = [_vision.MarkerPlate('leader', _vision.upright_plate_offset(-0.04, 0, 0.30, 0.0)),
               _vision.MarkerPlate('leader', _vision.upright_plate_offset(-0.05, 0, 0.30,
                                                                          math.pi))]
     print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
-    print('machine: %s, %s, %d cores online (pinned to one), Python %s' % (
-        platform.node(), platform.processor() or platform.machine(), os.cpu_count(),
+    print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s' % (
+        platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
         platform.python_version()))
     for size in ((640, 480), (1280, 960)):
-        fps, images, camera = bench_render(renderer, plates, size, args.frames, args.start,
-                                           args.gap)
-        print('render %dx%d: %.0f frames/s (%d frames)' % (size[0], size[1], fps, args.frames))
+        fps, cpu_fps, images, camera = bench_render(renderer, plates, size, args.frames,
+                                                    args.start, args.gap)
+        print('render %dx%d: %.0f frames/s of CPU time (%.0f frames/s wall), %d frames' % (
+            size[0], size[1], cpu_fps, fps, args.frames))
         for track in (True, False):
-            median, p95, seen = bench_detect(images, camera, track)
-            print('  detect %dx%d, %s: median %.2f ms, P95 %.2f ms, marker found in %d/%d' % (
-                size[0], size[1], 'region tracking' if track else 'full frame', median, p95,
-                seen, len(images)))
+            median, p95, cpu_median, cpu_p95, seen = bench_detect(images, camera, track)
+            print('  detect %dx%d, %s: CPU median %.2f ms, P95 %.2f ms (wall %.2f / %.2f ms); '
+                  'marker found in %d/%d' % (
+                      size[0], size[1], 'region tracking' if track else 'full frame',
+                      cpu_median, cpu_p95, median, p95, seen, len(images)))
 
 
 if __name__ == '__main__':
