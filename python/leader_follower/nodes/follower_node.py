@@ -57,6 +57,7 @@ class FollowerNode:
         self.mission_ended = False
         rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
         self.handle = None
+        self.reported = None          # the failed goal handle already logged
         self.leader = None
         self.detection_stamp = None
         self.bad_goal_value = None
@@ -117,6 +118,10 @@ class FollowerNode:
         if self.handle.get_comm_state() != actionlib.CommState.DONE:
             return NAV_ACTIVE
         succeeded = self.handle.get_goal_status() == GoalStatus.SUCCEEDED
+        if not succeeded and self.handle is not self.reported:
+            self.reported = self.handle
+            rospy.loginfo('follower: move_base goal ended without success: %s',
+                          self.handle.get_goal_status_text() or 'no reason given')
         return NAV_SUCCEEDED if succeeded else NAV_FAILED
 
     def tick(self, _event):
