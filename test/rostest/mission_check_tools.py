@@ -63,6 +63,25 @@ class MissionTools(unittest.TestCase):
         self.assertIn('the service /world/no_such_service did not appear within 1 s', output)
         self.assertNotIn('Traceback', output)
 
+    def test_bad_parameters_end_nodes_with_a_message_not_a_traceback(self):
+        fixture = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                               'fixtures', 'waypoints', 'bad_quaternion.yaml')
+        cases = [
+            (['leader', '__name:=bad_leader', '_waypoint_file:=' + fixture],
+             'bad_quaternion.yaml: room kitchen: orientation (0.0, 0.0, 0.0, 0.0) is a zero'),
+            (['leader', '__name:=no_file_leader'], 'the parameter ~waypoint_file is required'),
+            (['follower', '__name:=bad_follower', '_search_speed:=3.0'],
+             '~search_speed = 3.0 must be in (0, 1.82]'),
+            (['room_service', '__name:=bad_rooms'], 'the parameter ~waypoint_file is required'),
+        ]
+        for arguments, message in cases:
+            result = subprocess.run(['rosrun', 'leader_follower'] + arguments,
+                                    capture_output=True, text=True, timeout=60)
+            output = result.stdout + result.stderr
+            self.assertEqual(result.returncode, 1, output)
+            self.assertIn(message, output)
+            self.assertNotIn('Traceback', output)
+
     def test_room_service_records_rooms_in_order(self):
         path = rospy.get_param('~rooms')
         if os.path.exists(path):
