@@ -4,7 +4,6 @@
 #include <pybind11/stl.h>
 #include <yaml-cpp/yaml.h>
 
-#include "leader_follower/core/config_error.hpp"
 #include "leader_follower/vision/detector.hpp"
 #include "leader_follower/vision/renderer.hpp"
 
@@ -85,7 +84,8 @@ std::unique_ptr<lv::FiducialDetector> makeDetector(int dictionary, double fiduci
 
 PYBIND11_MODULE(_vision, m) {
   m.doc() = "ROS-free core of leader_follower's camera: the renderer and the ArUco detector.";
-  py::register_exception<lf::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  // One Python type for the C++ ConfigError: _core registers it, _vision re-exports it.
+  m.attr("ConfigError") = py::module_::import("leader_follower._core").attr("ConfigError");
 
   py::class_<lv::PinholeCamera>(m, "PinholeCamera")
       .def_static("from_hfov", &lv::PinholeCamera::fromHorizontalFov, py::arg("width"),
