@@ -51,6 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vision
     test/test_appearance.cpp
     test/test_fiducial_params.cpp
+    test/test_frame_clock.cpp
     test/test_round_trip.cpp
     test/test_occlusion.cpp
     test/test_real_images.cpp

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "leader_follower/core/occupancy_map.hpp"
+#include "leader_follower/vision/frame_clock.hpp"
 #include "leader_follower/vision/renderer.hpp"
 
 namespace leader_follower {
@@ -84,7 +85,7 @@ class CameraNodelet : public nodelet::Nodelet {
     }
     renderer_->setEffects(effects);
     camera_ = PinholeCamera::fromHorizontalFov(width, height, hfov);
-    period_ = 1.0 / rate;
+    clock_ = std::make_unique<FrameClock>(rate);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
     image_pub_ = nh.advertise<sensor_msgs::Image>("camera/rgb/image_raw", 1);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 1);
@@ -138,12 +139,7 @@ class CameraNodelet : public nodelet::Nodelet {
   }
 
   void onState(const WorldStateConstPtr& state) {
-    const double stamp = state->header.stamp.toSec();
-    if (stamp < last_stamp_) next_due_ = 0.0;  // sim time went back (a reset)
-    last_stamp_ = stamp;
-    if (stamp + 1e-6 < next_due_ || !lookUpMount()) return;
-    next_due_ += period_;
-    if (next_due_ <= stamp) next_due_ = stamp + period_;
+    if (!lookUpMount() || !clock_->due(state->header.stamp.toSec())) return;
     const Eigen::Isometry3d* own = nullptr;
     const Scene scene = sceneOf(*state, &own);
     if (!own) {
@@ -185,9 +181,7 @@ class CameraNodelet : public nodelet::Nodelet {
   std::unique_ptr<Renderer> renderer_;
   PinholeCamera camera_;
   std::string robot_, frame_id_, base_frame_;
-  double period_ = 1.0 / 30.0;
-  double next_due_ = 0.0;  // sim time of the next frame, s
-  double last_stamp_ = 0.0;
+  std::unique_ptr<FrameClock> clock_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   Eigen::Isometry3d mount_ = Eigen::Isometry3d::Identity();
