@@ -70,7 +70,7 @@ def test_export_writes_pictures_video_and_metrics(bag_path, tmp_path, capsys):
     assert metrics['tracking']['losses'] == synthetic.EXPECTED['losses']
     assert metrics['collisions']['robot_wall'] == synthetic.EXPECTED['collisions_wall']
     top = out / 'top_down.png'
-    assert Image.open(top).size == (900, 900)
+    assert Image.open(top).size[0] == 1000
     for mode in ('detect_follow', 'rotate_search', 'explore'):
         assert _colour_pixels(top, MODE_COLOURS[mode]) > 20, mode
     assert Image.open(out / 'distance.png').size == (1100, 500)

@@ -73,14 +73,34 @@ def position_at(track, t):
     return track[i].x, track[i].y
 
 
-def frame_view(axes, log, margin=1.5):
-    xy = np.vstack([track_xy(log.leader), track_xy(log.follower)]
-                   + [np.array([[u.x, u.y]]) for u in log.mission if not u.ended])
+def known_bounds(grid):
+    """Corners [[x0, y0], [x1, y1]] of the grid's known (not -1) cells, or None."""
+    rows, cols = np.nonzero(grid.data != -1)
+    if rows.size == 0:
+        return None
+    res = grid.resolution
+    return np.array([[grid.origin_x + cols.min() * res, grid.origin_y + rows.min() * res],
+                     [grid.origin_x + (cols.max() + 1) * res,
+                      grid.origin_y + (rows.max() + 1) * res]])
+
+
+def view_bounds(log, grid=None, margin=0.5):
+    """(low, high) corners around the known map, the trajectories and the rooms."""
+    parts = [track_xy(log.leader), track_xy(log.follower)]
+    parts += [np.array([[u.x, u.y]]) for u in log.mission if not u.ended]
+    if grid is not None and known_bounds(grid) is not None:
+        parts.append(known_bounds(grid))
+    xy = np.vstack(parts)
     low, high = xy.min(axis=0) - margin, xy.max(axis=0) + margin
-    centre, half = (low + high) / 2.0, (high - low).max() / 2.0
-    axes.set_xlim(centre[0] - half, centre[0] + half)
-    axes.set_ylim(centre[1] - half, centre[1] + half)
-    axes.set_aspect('equal')
+    centre, size = (low + high) / 2.0, np.maximum(high - low, 2.0)
+    return centre - size / 2.0, centre + size / 2.0
+
+
+def frame_view(axes, log, grid=None):
+    low, high = view_bounds(log, grid)
+    axes.set_xlim(low[0], high[0])
+    axes.set_ylim(low[1], high[1])
+    axes.set_aspect('equal', adjustable='datalim')
 
 
 def draw_events(axes, log, metrics):
@@ -118,7 +138,9 @@ def legend_handles():
 
 def top_down(path, log, grid, metrics, title='leader_follower run'):
     """Writes the top-down PNG: map, both trajectories coloured by follower mode, events."""
-    figure = new_figure(9, 9)
+    low, high = view_bounds(log, grid)
+    ratio = (high[1] - low[1]) / (high[0] - low[0])
+    figure = new_figure(10, float(np.clip(10 * ratio, 5, 14)))
     axes = figure.add_subplot(1, 1, 1)
     draw_map(axes, grid)
     leader = mode_segments(log, log.leader, 4.0, 2)
@@ -129,10 +151,11 @@ def top_down(path, log, grid, metrics, title='leader_follower run'):
                                 (log.follower, FOLLOWER_COLOUR, 'follower')):
         axes.plot(track[0].x, track[0].y, 'o', color=colour, zorder=4)
         axes.plot(track[-1].x, track[-1].y, 's', color=colour, zorder=4)
-        axes.annotate(f'{name} start', (track[0].x, track[0].y), xytext=(-10, -14),
+        axes.annotate(f'{name} start', (track[0].x, track[0].y),
+                      xytext=(-10, 8 if name == 'leader' else -14),
                       textcoords='offset points', fontsize=8, color=colour)
     draw_events(axes, log, metrics)
-    frame_view(axes, log)
+    frame_view(axes, log, grid)
     rooms, hits = metrics['rooms'], metrics['collisions']
     axes.set_title(f"{title}: rooms {rooms['reached']}/{rooms['total']}, "
                    f"{metrics['tracking']['losses']} track losses, {hits['total']} collisions")

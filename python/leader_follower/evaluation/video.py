@@ -70,7 +70,7 @@ class Scene:
         self.picture = self.camera.imshow(np.zeros((480, 640, 3), dtype=np.uint8))
         self.top = self.figure.add_axes([0.53, 0.06, 0.44, 0.88])
         plots.draw_map(self.top, grid)
-        plots.frame_view(self.top, log)
+        plots.frame_view(self.top, log, grid)
         self.top.tick_params(labelsize=7)
         self.tracks = {}
         for name, track, width in (('leader', log.leader, 3.5), ('follower', log.follower, 1.5)):
