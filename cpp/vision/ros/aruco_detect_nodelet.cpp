@@ -8,6 +8,7 @@
 #include <sensor_msgs/image_encodings.h>
 
 #include <memory>
+#include <mutex>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <pluginlib/class_list_macros.hpp>
@@ -56,15 +57,17 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
       NODELET_WARN_THROTTLE(5.0, "aruco_detect: CameraInfo has invalid intrinsics (K all zeros)");
       return;
     }
-    camera_.width = info->width;
-    camera_.height = info->height;
-    camera_.fx = info->K[0];
-    camera_.cx = info->K[2];
-    camera_.fy = info->K[4];
-    camera_.cy = info->K[5];
-    camera_.distortion = {0, 0, 0, 0, 0};
+    PinholeCamera camera;
+    camera.width = info->width;
+    camera.height = info->height;
+    camera.fx = info->K[0];
+    camera.cx = info->K[2];
+    camera.fy = info->K[4];
+    camera.cy = info->K[5];
     for (size_t i = 0; i < std::min<size_t>(5, info->D.size()); ++i)
-      camera_.distortion[i] = info->D[i];
+      camera.distortion[i] = info->D[i];
+    std::lock_guard<std::mutex> lock(info_mutex_);
+    camera_ = camera;
     info_frame_ = info->header.frame_id;
     have_info_ = true;
   }
@@ -88,17 +91,26 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
     bool bgr = false;
     cv_bridge::CvImageConstPtr keep;
     cv::Mat image;
-    const bool pose = detector_->config().do_pose_estimation && have_info_;
+    PinholeCamera camera;
+    bool have_info = false;
+    std::string info_frame;
+    {
+      std::lock_guard<std::mutex> lock(info_mutex_);
+      camera = camera_;
+      have_info = have_info_;
+      info_frame = info_frame_;
+    }
+    const bool pose = detector_->config().do_pose_estimation && have_info;
     try {
       image = view(msg, &bgr, &keep);
-      found = detector_->detect(image, pose ? &camera_ : nullptr, msg->header.stamp.toSec(), bgr);
+      found = detector_->detect(image, pose ? &camera : nullptr, msg->header.stamp.toSec(), bgr);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "aruco_detect: cannot use the image (%s): %s",
                              msg->encoding.c_str(), e.what());
       return;
     }
     std_msgs::Header header = msg->header;
-    if (header.frame_id.empty()) header.frame_id = info_frame_;
+    if (header.frame_id.empty()) header.frame_id = info_frame;
     auto vertices = boost::make_shared<FiducialArray>();
     vertices->header = header;
     vertices->image_seq = msg->header.seq;
@@ -111,13 +123,13 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
     }
     vertices_pub_.publish(vertices);
     if (detector_->config().do_pose_estimation) {
-      if (!have_info_) {
+      if (!have_info) {
         NODELET_ERROR_THROTTLE(5.0, "aruco_detect: no camera intrinsics yet (camera_info)");
       } else {
         transforms_pub_.publish(transforms(found, header, msg->header.seq));
       }
     }
-    if (publish_images_) publishImage(image, bgr, found, header);
+    if (publish_images_) publishImage(image, bgr, camera, found, header);
   }
 
   FiducialTransformArrayPtr transforms(const std::vector<FiducialDetection>& found,
@@ -144,8 +156,8 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
     return out;
   }
 
-  void publishImage(const cv::Mat& image, bool bgr, const std::vector<FiducialDetection>& found,
-                    const std_msgs::Header& header) {
+  void publishImage(const cv::Mat& image, bool bgr, const PinholeCamera& camera,
+                    const std::vector<FiducialDetection>& found, const std_msgs::Header& header) {
     cv::Mat drawn;
     if (image.channels() == 1)
       cv::cvtColor(image, drawn, cv::COLOR_GRAY2BGR);
@@ -162,20 +174,21 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
       ids.push_back(d.id);
     }
     if (!ids.empty()) cv::aruco::drawDetectedMarkers(drawn, corners, ids);
-    const cv::Matx33d k(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
+    const cv::Matx33d k(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
     for (const FiducialDetection& d : found) {
       if (!d.has_pose) continue;
       const Eigen::AngleAxisd aa(d.rotation);
       const cv::Vec3d rvec(aa.axis().x() * aa.angle(), aa.axis().y() * aa.angle(),
                            aa.axis().z() * aa.angle());
       const cv::Vec3d tvec(d.translation.x(), d.translation.y(), d.translation.z());
-      cv::drawFrameAxes(drawn, k, camera_.distortion, rvec, tvec,
+      cv::drawFrameAxes(drawn, k, camera.distortion, rvec, tvec,
                         static_cast<float>(detector_->config().fiducial_len));
     }
     images_pub_.publish(cv_bridge::CvImage(header, "bgr8", drawn).toImageMsg());
   }
 
   std::unique_ptr<FiducialDetector> detector_;
+  std::mutex info_mutex_;  // camera_info and images may arrive on different worker threads
   PinholeCamera camera_;
   bool have_info_ = false;
   bool publish_images_ = false;

@@ -140,6 +140,7 @@ class CameraNodelet : public nodelet::Nodelet {
 
   void onState(const WorldStateConstPtr& state) {
     if (!lookUpMount() || !clock_->due(state->header.stamp.toSec())) return;
+    if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
     const Eigen::Isometry3d* own = nullptr;
     const Scene scene = sceneOf(*state, &own);
     if (!own) {
