@@ -54,6 +54,17 @@ def draw_map(axes, grid):
                     interpolation='nearest', zorder=0)
 
 
+def decimate(track, period):
+    """The poses of a track at least `period` s apart (first and last kept)."""
+    kept = track[:1]
+    for pose in track[1:]:
+        if pose.t - kept[-1].t >= period:
+            kept.append(pose)
+    if track and kept[-1] is not track[-1]:
+        kept.append(track[-1])
+    return kept
+
+
 def track_xy(track):
     return np.array([(p.x, p.y) for p in track]).reshape(-1, 2)
 

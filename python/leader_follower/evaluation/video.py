@@ -9,6 +9,7 @@ from matplotlib.collections import LineCollection
 from leader_follower.evaluation import plots
 
 WIDTH, HEIGHT = 1280, 480
+TRAIL_PERIOD = 0.25  # s of sim time between two points of a drawn trail
 
 
 class VideoError(RuntimeError):
@@ -74,6 +75,7 @@ class Scene:
         self.top.tick_params(labelsize=7)
         self.tracks = {}
         for name, track, width in (('leader', log.leader, 3.5), ('follower', log.follower, 1.5)):
+            track = plots.decimate(track, TRAIL_PERIOD)
             xy = plots.track_xy(track)
             times = np.array([p.t for p in track])
             colours = [plots.MODE_COLOURS.get(m) for m in plots.mode_at(log, times)]
