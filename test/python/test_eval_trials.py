@@ -70,3 +70,27 @@ def test_time_limit_run_is_reported_and_fails_the_trials(tmp_path, capsys):
     assert metrics['outcome'] == 'time_limit' and metrics['exit_status'] == 1
     assert metrics['sim_time']['end'] == pytest.approx(5.0, abs=0.5)
     assert '1 runs: 1 time_limit' in capsys.readouterr().out
+
+
+def test_timeout_interrupts_the_run_and_the_evaluator_keeps_its_metrics(tmp_path, capsys):
+    out = tmp_path / 'slow'
+    status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '8',
+                                 '--base-port', '11751', *LAUNCH, 'real_time_factor:=1.0'])
+    assert status == 1
+    run = json.loads((out / 'trials.json').read_text())['runs'][0]
+    assert run['timed_out'] and run['outcome'] == 'interrupted'
+    metrics = json.loads((out / 'run_0' / 'metrics.json').read_text())
+    assert metrics['exit_status'] == 3 and 0.0 < metrics['sim_time']['end'] < 8.0
+    capsys.readouterr()
+
+
+def test_bad_evaluator_parameter_ends_the_launch_with_its_reason(tmp_path, capsys):
+    out = tmp_path / 'bad'
+    status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '60',
+                                 '--base-port', '11761', *LAUNCH, 'time_limit:=-1'])
+    assert status == 1
+    assert not (out / 'run_0' / 'metrics.json').exists()
+    log = (out / 'run_0' / 'launch.log').read_text()
+    assert '/evaluator: time_limit = -1: expected a number > 0' in log
+    assert 'exit code 2' in log
+    assert '1 runs: 1 failed' in capsys.readouterr().out

@@ -4,7 +4,6 @@ says why it ended (end_condition.EXIT_STATUS)."""
 import json
 import math
 import os
-import sys
 import threading
 import time
 
@@ -162,7 +161,6 @@ def main(argv=None):
         config = load_config(rospy.get_param('~', {}), source=rospy.get_name())
     except ConfigError as error:
         rospy.logfatal(str(error))
-        print(f'[evaluator] {error}', file=sys.stderr)
         return end_condition.EXIT_STATUS['config_error']
     node = EvaluatorNode(config)
     rospy.spin()
