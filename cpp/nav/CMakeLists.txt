@@ -4,21 +4,38 @@ add_library(leader_follower_nav
   ompl_planner.cpp
   roadmap.cpp
   controller.cpp
-  navigator.cpp)
+  navigator.cpp
+  goal_check.cpp)
 target_include_directories(leader_follower_nav PUBLIC ${LF_INCLUDE_DIR})
 target_include_directories(leader_follower_nav SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(leader_follower_nav PUBLIC leader_follower_core opencv_imgproc
   ${OMPL_LIBRARIES})
 set_target_properties(leader_follower_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
-install(TARGETS leader_follower_nav
+
+# The ROS edge, shared by the node and the nodelet.
+add_library(leader_follower_nav_ros ros/move_base_ros.cpp ros/nav_params.cpp)
+lf_add_ros_target(leader_follower_nav_ros)
+target_link_libraries(leader_follower_nav_ros leader_follower_nav)
+set_target_properties(leader_follower_nav_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(move_base ros/move_base_node.cpp)
+lf_add_ros_target(move_base)
+target_link_libraries(move_base leader_follower_nav_ros)
+
+add_library(leader_follower_nav_nodelets ros/move_base_nodelet.cpp)
+lf_add_ros_target(leader_follower_nav_nodelets)
+target_link_libraries(leader_follower_nav_nodelets leader_follower_nav_ros)
+
+install(TARGETS leader_follower_nav leader_follower_nav_ros leader_follower_nav_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS move_base RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 lf_add_python_module(_nav SOURCES python_module.cpp LIBS leader_follower_nav)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nav test/test_costmap.cpp test/test_planner.cpp
-    test/test_controller.cpp test/test_navigator.cpp
+    test/test_controller.cpp test/test_navigator.cpp test/test_goal_check.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_nav leader_follower_nav gtest_main)
   target_compile_definitions(test_nav PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -56,13 +56,18 @@ Twist Controller::limit(Twist target, double dt) const {
           approach(last_.w, target.w, params_.acc_lim_theta * dt)};
 }
 
-bool Controller::trajectoryFree(const Pose2D& start, const Twist& cmd) const {
+bool Controller::trajectoryFree(const Pose2D& start, const Twist& cmd, double dt) const {
+  // Driving is checked sim_time ahead; a turn on the spot only for as long as it takes to
+  // stop turning (one cycle, then braking), so that turning close to walls does not crawl.
+  const double horizon = std::abs(cmd.v) > 1e-6
+                             ? params_.sim_time
+                             : dt + std::abs(cmd.w) / (2.0 * params_.acc_lim_theta) + 0.1;
   // Steps short enough that the footprint never moves more than half a cell between checks.
   const double speed = std::abs(cmd.v) + std::abs(cmd.w) * costmap_.circumscribedRadius();
   if (speed < 1e-6) return !costmap_.footprintCollides(start);
   const double step = std::min(0.1, 0.5 * costmap_.resolution() / speed);
   Pose2D pose = start;
-  for (double t = 0.0; t <= params_.sim_time + 1e-9; t += step) {
+  for (double t = 0.0; t <= horizon + 1e-9; t += step) {
     if (costmap_.footprintCollides(pose)) return false;
     pose.x += cmd.v * std::cos(pose.theta) * step;
     pose.y += cmd.v * std::sin(pose.theta) * step;
@@ -71,17 +76,17 @@ bool Controller::trajectoryFree(const Pose2D& start, const Twist& cmd) const {
   return true;
 }
 
-Twist Controller::safe(const Pose2D& pose, const Twist& cmd) const {
+Twist Controller::safe(const Pose2D& pose, const Twist& cmd, double dt) const {
   for (double scale : {1.0, 0.5, 0.25, 0.1}) {
     const Twist scaled{cmd.v * scale, cmd.w * scale};
-    if (trajectoryFree(pose, scaled)) return scaled;
+    if (trajectoryFree(pose, scaled, dt)) return scaled;
   }
   return {0.0, 0.0};
 }
 
 Twist Controller::rotate(const Pose2D& pose, double w, double dt) {
   Twist cmd = limit({0.0, w}, dt);
-  if (!trajectoryFree(pose, {0.0, cmd.w})) cmd = limit({0.0, 0.0}, dt);
+  if (!trajectoryFree(pose, {0.0, cmd.w}, dt)) cmd = limit({0.0, 0.0}, dt);
   last_ = cmd;
   return cmd;
 }
@@ -138,7 +143,10 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
       target = {v, v * curvature};
     }
   }
-  const Twist cmd = safe(pose, limit(target, dt));
+  Twist cmd = safe(pose, limit(target, dt), dt);
+  // A turn on the spot that is blocked one way may be free the other way round.
+  if (cmd.v == 0.0 && cmd.w == 0.0 && target.v == 0.0 && target.w != 0.0)
+    cmd = safe(pose, limit({0.0, -target.w}, dt), dt);
   if (cmd.v == 0.0 && cmd.w == 0.0 && (target.v != 0.0 || target.w != 0.0))
     out.status = ControlStatus::kBlocked;
   last_ = cmd;

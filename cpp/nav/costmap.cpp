@@ -52,6 +52,8 @@ Costmap::Costmap(const OccupancyMap& map, const CostmapParams& params)
     throw std::invalid_argument("costmap: the map is empty or its size does not match its data");
   if (params_.footprint.size() < 3)
     throw std::invalid_argument("costmap: footprint needs at least 3 points");
+  if (!(params_.footprint_padding >= 0.0) || params_.footprint_padding > params_.inflation_radius)
+    throw std::invalid_argument("costmap: footprint_padding must be in [0, inflation_radius]");
   if (!(params_.inflation_radius >= 0.0) || !(params_.cost_scaling_factor > 0.0))
     throw std::invalid_argument("costmap: inflation_radius must be >= 0, cost_scaling_factor > 0");
   inscribed_radius_ = nav::inscribedRadius(params_.footprint);
@@ -164,8 +166,13 @@ void Costmap::updateLaser(const Point2D& origin, const std::vector<Beam>& beams)
   if (changed) recomputeLaserDistance();
 }
 
-void Costmap::clearLaserObstacles() {
-  std::fill(laser_marked_.begin(), laser_marked_.end(), 0);
+void Costmap::clearLaserObstacles(const Point2D& center, double keep_radius) {
+  for (int c : laser_cells_) {
+    double x = 0, y = 0;
+    cellToWorld(c % map_.width, c / map_.width, &x, &y);
+    if (keep_radius <= 0.0 || std::hypot(x - center.x, y - center.y) > keep_radius)
+      laser_marked_[c] = 0;
+  }
   recomputeLaserDistance();
 }
 
@@ -198,12 +205,14 @@ void Costmap::recomputeLaserDistance() {
 
 bool Costmap::footprintCollides(const Pose2D& pose) const {
   const float d = distanceAt(pose.x, pose.y);
-  if (d >= circumscribed_radius_ + map_.resolution) return false;
+  if (d >= circumscribed_radius_ + params_.footprint_padding + map_.resolution) return false;
+  const float padding = static_cast<float>(params_.footprint_padding);
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (const Point2D& p : footprint_samples_) {
     int cx = 0, cy = 0;
     if (!worldToCell(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y, &cx, &cy)) return true;
-    if (distance(cx, cy) <= 0.0f) return true;
+    const size_t i = index(cx, cy);
+    if (static_distance_[i] <= 0.0f || laser_distance_[i] <= padding) return true;
   }
   return false;
 }

@@ -22,6 +22,7 @@ std::string Navigator::start(const Pose2D& robot, const Pose2D& goal, double now
   }
   goal_ = goal;
   plan_ = result.path;
+  ++plan_version_;
   controller_.setPlan(plan_, goal.theta);
   state_ = NavState::kFollowing;
   recovery_index_ = 0;
@@ -49,6 +50,7 @@ bool Navigator::replan(const Pose2D& robot, std::string* error) {
     return false;
   }
   plan_ = result.path;
+  ++plan_version_;
   controller_.setPlan(plan_, goal_.theta);
   return true;
 }
@@ -64,17 +66,20 @@ NavStep Navigator::finish(NavState state, const std::string& text) {
 
 NavStep Navigator::recover(const Pose2D& robot, double now, const std::string& why) {
   if (!params_.recovery_behavior_enabled) return finish(NavState::kAborted, "stuck: " + why);
-  std::string error;
+  std::string error, done;
   if (recovery_index_ == 0) {
     recovery_index_ = 1;
-    costmap_->clearLaserObstacles();
+    costmap_->clearLaserObstacles({robot.x, robot.y}, params_.conservative_reset_dist);
+    done = "recovery: cleared the laser obstacles beyond " +
+           std::to_string(params_.conservative_reset_dist) + " m";
     if (replan(robot, &error)) {
       resetWatchdogs(robot, now);
       NavStep step;
       step.state = state_;
-      step.text = "recovery: cleared the laser obstacles (" + why + ")";
+      step.text = done + " (" + why + ")";
       return step;
     }
+    done += ", still no plan; ";
   }
   if (recovery_index_ == 1 && params_.clearing_rotation_allowed) {
     recovery_index_ = 2;
@@ -84,7 +89,7 @@ NavStep Navigator::recover(const Pose2D& robot, double now, const std::string& w
     last_yaw_ = robot.theta;
     NavStep step;
     step.state = state_;
-    step.text = "recovery: rotating in place (" + why + ")";
+    step.text = (done.empty() ? "recovery: " : done) + "rotating in place (" + why + ")";
     return step;
   }
   return finish(NavState::kAborted, "stuck after recovery: " + why);
@@ -102,7 +107,7 @@ NavStep Navigator::update(const Pose2D& robot, double now, double dt) {
     step.cmd = controller_.rotate(robot, w, dt);
     const bool rotation_blocked = step.cmd.w == 0.0;
     if (rotated_ < 2.0 * M_PI && !rotation_blocked) return step;
-    costmap_->clearLaserObstacles();
+    costmap_->clearLaserObstacles({robot.x, robot.y}, params_.conservative_reset_dist);
     std::string error;
     if (!replan(robot, &error))
       return finish(NavState::kAborted, "stuck after recovery: " + recovery_reason_ + "; " + error);

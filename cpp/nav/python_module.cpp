@@ -40,7 +40,8 @@ nav::CostmapParams costmapParams(const py::kwargs& kwargs) {
                        {{"inflation_radius", &P::inflation_radius},
                         {"cost_scaling_factor", &P::cost_scaling_factor},
                         {"obstacle_range", &P::obstacle_range},
-                        {"raytrace_range", &P::raytrace_range}},
+                        {"raytrace_range", &P::raytrace_range},
+                        {"footprint_padding", &P::footprint_padding}},
                        {{"unknown_is_obstacle", &P::unknown_is_obstacle}});
 }
 
@@ -149,7 +150,12 @@ PYBIND11_MODULE(_nav, m) {
              for (size_t i = 0; i < ends.size(); ++i) beams.push_back({toPoint(ends[i]), hits[i]});
              c.updateLaser(toPoint(origin), beams);
            })
-      .def("clear_laser_obstacles", &nav::Costmap::clearLaserObstacles)
+      .def(
+          "clear_laser_obstacles",
+          [](nav::Costmap& c, std::pair<double, double> center, double keep_radius) {
+            c.clearLaserObstacles(toPoint(center), keep_radius);
+          },
+          py::arg("center") = std::make_pair(0.0, 0.0), py::arg("keep_radius") = 0.0)
       .def("occupancy_data", [](const nav::Costmap& c) {
         py::array_t<int8_t> grid({c.height(), c.width()});
         const std::vector<int8_t> data = c.toOccupancyData();

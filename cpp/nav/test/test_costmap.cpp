@@ -60,6 +60,16 @@ TEST(Costmap, LaserObstaclesAreMarkedInflatedAndClearedAgain) {
   EXPECT_EQ(costmap.costAt(2.0, 2.0), 0);
 }
 
+TEST(Costmap, RecoveryClearingKeepsObstaclesNearTheRobot) {
+  Costmap costmap(boxMap(), CostmapParams());
+  costmap.updateLaser({1.0, 2.0}, {{{1.5, 2.0}, true}, {{1.0, 3.5}, true}});
+  ASSERT_EQ(costmap.laserObstacleCount(), 2u);
+  costmap.clearLaserObstacles({1.0, 2.0}, 1.0);
+  EXPECT_EQ(costmap.laserObstacleCount(), 1u);
+  EXPECT_EQ(costmap.costAt(1.5, 2.0), Costmap::kLethal);
+  EXPECT_LT(costmap.costAt(1.0, 3.5), Costmap::kLethal);
+}
+
 TEST(Costmap, HitsBeyondObstacleRangeOnlyClear) {
   CostmapParams params;
   params.obstacle_range = 1.0;

@@ -53,8 +53,8 @@ class Controller {
  private:
   double updateProgress(const Pose2D& pose);
   Twist limit(Twist target, double dt) const;
-  bool trajectoryFree(const Pose2D& pose, const Twist& cmd) const;
-  Twist safe(const Pose2D& pose, const Twist& cmd) const;
+  bool trajectoryFree(const Pose2D& pose, const Twist& cmd, double dt) const;
+  Twist safe(const Pose2D& pose, const Twist& cmd, double dt) const;
 
   const Costmap& costmap_;
   ControllerParams params_;

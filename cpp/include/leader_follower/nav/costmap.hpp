@@ -17,6 +17,9 @@ struct CostmapParams {
   double obstacle_range = 3.0;       // m, laser hits farther than this are not marked
   double raytrace_range = 3.5;       // m, laser rays clear cells up to this distance
   Footprint footprint = waffleFootprint();
+  // Margin kept from laser obstacles by footprintCollides: a hit marks the cell it falls in,
+  // so the surface may lie anywhere in that cell (costmap_2d's name). Default 0.075 m.
+  double footprint_padding = 0.075;
 };
 
 // A 2-D costmap on the navigation map's grid with costmap_2d's cost values: a static layer
@@ -71,11 +74,12 @@ class Costmap {
     bool hit = false;
   };
   void updateLaser(const Point2D& origin, const std::vector<Beam>& beams);
-  // Removes every laser obstacle (move_base's clear-costmap recovery).
-  void clearLaserObstacles();
+  // Removes every laser obstacle farther than keep_radius from center (move_base's
+  // clear-costmap recovery keeps the ones close to the robot); keep_radius 0 removes all.
+  void clearLaserObstacles(const Point2D& center = {}, double keep_radius = 0.0);
 
-  // True when the footprint at this pose touches an obstacle cell (static or laser) or
-  // leaves the map.
+  // True when the footprint at this pose touches a static obstacle cell, comes within
+  // footprint_padding of a laser obstacle cell, or leaves the map.
   bool footprintCollides(const Pose2D& pose) const;
 
   // The whole grid as nav_msgs/OccupancyGrid values (0..100, -1 unknown), row-major.

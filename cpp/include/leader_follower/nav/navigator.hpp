@@ -15,6 +15,7 @@ struct NavigatorParams {
   double planner_patience = 5.0;      // s replanning may fail before recovery
   double oscillation_timeout = 10.0;  // s without moving oscillation_distance before recovery
   double oscillation_distance = 0.2;  // m
+  double conservative_reset_dist = 1.0;  // m; recovery clears laser obstacles beyond this
   bool recovery_behavior_enabled = true;
   bool clearing_rotation_allowed = true;
 };
@@ -47,6 +48,8 @@ class Navigator {
     return state_ == NavState::kFollowing || state_ == NavState::kRotatingRecovery;
   }
   const Path& plan() const { return plan_; }
+  // Changes whenever plan() does.
+  uint64_t planVersion() const { return plan_version_; }
   const Pose2D& goal() const { return goal_; }
   OmplPlanner& planner() { return planner_; }
   Controller& controller() { return controller_; }
@@ -65,6 +68,7 @@ class Navigator {
   NavState state_ = NavState::kIdle;
   Pose2D goal_;
   Path plan_;
+  uint64_t plan_version_ = 0;
   int recovery_index_ = 0;
   double last_plan_check_ = 0.0;
   double blocked_since_ = -1.0;

@@ -1,0 +1,109 @@
+# move_base parameters common to every robot (private, ~name); per-robot overrides in
+# config/navigation_<robot>.yaml. Names as in move_base, costmap_2d and the TurtleBot3 DWA
+# configuration where one exists. Every key with its default and unit. An unknown key or a
+# value out of range stops the node with a message naming the parameter and the value.
+
+# --- frames and topics ---
+# Frame of goals, plans and the costmap. Default "map".
+global_frame: map
+# The robot's base frame; default "<namespace>_tf/base_footprint" (e.g. leader_tf/base_footprint),
+# which is what navigation.launch passes. Uncomment only to override.
+# robot_base_frame: leader_tf/base_footprint
+# The navigation map (nav_msgs/OccupancyGrid, latched). Default "/map".
+map_topic: /map
+# A robot pose older than this (sim time) aborts the goal. Default 0.5 s.
+transform_tolerance: 0.5
+
+# --- move_base ---
+# Control cycles per second of sim time. Default 10.0 Hz.
+controller_frequency: 10.0
+# How often the plan is checked against the costmap (and replanned when blocked); 0 checks
+# only when the controller is blocked. Default 1.0 Hz.
+planner_frequency: 1.0
+# Seconds the controller may be blocked before recovery. Default 5.0 s.
+controller_patience: 5.0
+# Seconds replanning may fail before recovery. Default 5.0 s.
+planner_patience: 5.0
+# Seconds without moving oscillation_distance before recovery (0: never). Default 10.0 s.
+oscillation_timeout: 10.0
+# Default 0.2 m.
+oscillation_distance: 0.2
+# Recovery clears the laser obstacles farther than this from the robot; the ones close to it
+# stay, so that turning on the spot cannot hit them (move_base's default is 3.0, for a
+# 3.5 m laser that would clear almost nothing). 0 clears all. Default 1.0 m.
+conservative_reset_dist: 1.0
+# Recovery as move_base: clear the laser obstacles, rotate in place, then abort. Default true.
+recovery_behavior_enabled: true
+# Whether the rotate-in-place step is part of recovery. Default true.
+clearing_rotation_allowed: true
+# The costmap (move_base/global_costmap/costmap) is republished when it changed, at most
+# this often. Default 1.0 Hz.
+costmap_publish_frequency: 1.0
+
+# --- costmap (costmap_2d names) ---
+# Robot footprint in base_footprint, m (TurtleBot3 Waffle).
+footprint: [[-0.205, -0.145], [-0.205, 0.145], [0.077, 0.145], [0.077, -0.145]]
+# The footprint keeps this margin from laser obstacles (a laser hit marks the whole 5 cm cell
+# it falls in, so the surface may be anywhere in it; static walls are kept off by
+# plan_clearance). Default 0.075 m.
+footprint_padding: 0.075
+# Inflation cost falls to 0 beyond this distance from an obstacle. Default 1.0 m.
+inflation_radius: 1.0
+# Exponential decay of the inflation cost, 1/m (costmap_2d's formula). Default 3.0.
+cost_scaling_factor: 3.0
+# Unknown map cells count as obstacles. Default true.
+unknown_is_obstacle: true
+# Laser returns farther than this do not mark obstacles. Default 3.0 m.
+obstacle_range: 3.0
+# Laser rays clear obstacles up to this distance. Default 3.5 m.
+raytrace_range: 3.5
+
+# --- global planner (OMPL, see docs/nav.md) ---
+# Distance the robot centre keeps from obstacles on the plan; 0 = the footprint's
+# circumscribed radius + 1.41 cells (0.32 m for the Waffle at 0.05 m), so no heading collides.
+# Default 0.0 m.
+plan_clearance: 0.0
+# Roadmap (OMPL PRM on the static map, built once per map): size and time limit.
+# 0 milestones = RRT-Connect only. Defaults 1000 and 2.0 s.
+roadmap_milestones: 1000
+roadmap_build_time: 2.0
+# Time limit of the roadmap query and of each RRT-Connect attempt. Default 0.2 s.
+max_planning_time: 0.2
+# RRT-Connect attempts (best kept) when laser obstacles block the roadmap. Default 4.
+planning_attempts: 4
+# A goal closer to obstacles than plan_clearance is reached by a straight end segment from
+# a clear point at most this far away (navfn's name). Default 0.5 m.
+default_tolerance: 0.5
+# Spacing of the published plan's points. Default 0.05 m.
+path_resolution: 0.05
+# Weight of the inflation cost when choosing between candidate plans (0: length only). Default 0.5.
+cost_weight: 0.5
+
+# --- local controller (TurtleBot3 DWA names where they exist) ---
+# Default 0.26 m/s (the Waffle's maximum; larger values are refused).
+max_vel_x: 0.26
+# Default 1.82 rad/s (the Waffle's maximum; larger values are refused).
+max_vel_theta: 1.82
+# Slowest turn on the spot. Default 0.3 rad/s.
+min_in_place_vel_theta: 0.3
+# Default 2.5 m/s^2.
+acc_lim_x: 2.5
+# Default 3.2 rad/s^2.
+acc_lim_theta: 3.2
+# Goal reached within these. Defaults 0.10 m and 0.17 rad.
+xy_goal_tolerance: 0.10
+yaw_goal_tolerance: 0.17
+# Pure pursuit lookahead = speed * lookahead_time, clamped to [min, max]. Defaults 1.5 s,
+# 0.25 m, 0.6 m.
+lookahead_time: 1.5
+min_lookahead_dist: 0.25
+max_lookahead_dist: 0.6
+# Heading errors larger than this turn on the spot first. Default 0.8 rad.
+rotate_to_heading_angle: 0.8
+# Speed falls linearly within this distance beyond the inscribed radius, down to
+# min_speed_scale * max_vel_x. Defaults 0.4 m and 0.3.
+slowdown_distance: 0.4
+min_speed_scale: 0.3
+# Each command is simulated this far ahead and the footprint checked against the costmap
+# (static map and laser obstacles). Default 1.0 s.
+sim_time: 1.0

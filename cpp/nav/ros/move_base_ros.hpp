@@ -1,0 +1,73 @@
+#pragma once
+
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/GetPlan.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "leader_follower/nav/navigator.hpp"
+#include "nav_params.hpp"
+
+namespace leader_follower {
+namespace nav {
+
+// The ROS edge of navigation, move_base's contract: the `move_base` action, the
+// `move_base_simple/goal` topic, the `move_base/make_plan` service, cmd_vel only while a
+// goal is served, the plan and the costmap for rviz. Everything else is the Navigator.
+class MoveBaseRos {
+ public:
+  // Throws std::invalid_argument on a bad parameter.
+  MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~MoveBaseRos();
+
+ private:
+  using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onGoal();
+  void onPreempt();
+  bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
+  void onControl(const ros::TimerEvent& event);
+  void onPublishCostmap(const ros::TimerEvent& event);
+
+  // The robot's pose in the global frame; false (with the reason) when tf has none.
+  bool robotPose(Pose2D* pose, std::string* error) const;
+  // A PoseStamped checked and expressed in the global frame, or the reason it is refused.
+  std::string toGlobal(const geometry_msgs::PoseStamped& in, Pose2D* out) const;
+  void stopRobot();
+  void publishPlan(const Path& path, const ros::Time& stamp);
+
+  ros::NodeHandle nh_, pnh_;
+  MoveBaseParams params_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Publisher cmd_pub_, plan_pub_, costmap_pub_, goal_pub_;
+  ros::Subscriber map_sub_, scan_sub_, odom_sub_, simple_goal_sub_;
+  ros::ServiceServer make_plan_srv_;
+  ros::Timer control_timer_, costmap_timer_;
+  std::unique_ptr<Server> server_;
+
+  std::mutex mutex_;  // the costmap, the navigator and the goal state
+  std::unique_ptr<Costmap> costmap_;
+  std::unique_ptr<Navigator> navigator_;
+  Twist odom_twist_;
+  bool serving_ = false;
+  double last_control_ = -1.0;
+  uint64_t published_costmap_version_ = ~0ull;
+};
+
+}  // namespace nav
+}  // namespace leader_follower
