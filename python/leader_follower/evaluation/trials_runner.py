@@ -2,7 +2,7 @@
 own master on its own port, summarised in one table (mean / min / max of every metric).
 
     run_trials [--runs N] [--parallel P] [--seed S] [--out DIR] [--timeout S]
-               [--base-port PORT] [--launch PKG FILE] [name:=value ...]
+               [--base-port PORT] [--launch PKG FILE | --launch PATH] [name:=value ...]
 
 Run i starts `roslaunch -p PORT+i PKG FILE seed:=S+i output_dir:=DIR/run_i name:=value`
 with ROS_MASTER_URI=http://127.0.0.1:PORT+i and ROS_HOME=DIR/run_i/ros_home, and is read
@@ -33,8 +33,8 @@ def parse_args(argv):
     parser.add_argument('--out', default='trials', help='output folder (default ./trials)')
     parser.add_argument('--timeout', type=float, default=1800.0, help='wall s per run')
     parser.add_argument('--base-port', type=int, default=11611)
-    parser.add_argument('--launch', nargs=2, default=['leader_follower', 'mission.launch'],
-                        metavar=('PKG', 'FILE'))
+    parser.add_argument('--launch', nargs='+', default=['leader_follower', 'mission.launch'],
+                        metavar='PKG FILE', help='package and launch file, or a launch path')
     parser.add_argument('--seed-arg', default='seed', help='launch argument for the seed')
     parser.add_argument('--output-arg', default='output_dir',
                         help='launch argument for the run folder')
@@ -44,6 +44,8 @@ def parse_args(argv):
         parser.error(f'--runs {args.runs} and --parallel {args.parallel} must be >= 1')
     if not 1024 <= args.base_port <= 65535 - args.runs:
         parser.error(f'--base-port {args.base_port}: expected 1024..{65535 - args.runs}')
+    if len(args.launch) > 2:
+        parser.error(f'--launch takes PKG FILE or a path, got {" ".join(args.launch)}')
     bad = [a for a in args.launch_args if ':=' not in a]
     if bad:
         parser.error(f'launch arguments must be name:=value, got {bad[0]!r}')

@@ -82,8 +82,10 @@ class Scene:
             trail = LineCollection([], linewidths=width, alpha=0.5 if name == 'leader' else 1)
             self.top.add_collection(trail)
             colour = plots.LEADER_COLOUR if name == 'leader' else plots.FOLLOWER_COLOUR
-            body, = self.top.plot([], [], marker='o', markersize=9, color=colour, zorder=6)
+            body, = self.top.plot([], [], marker='o', markersize=9, color=colour, zorder=6,
+                                  linestyle='', label=name)
             self.tracks[name] = (times, xy, np.array(colours, dtype=object), trail, body)
+        self.top.legend(loc='upper right', fontsize=7, framealpha=0.8)
         self.text = self.top.set_title('', fontsize=9)
         self.camera_text = self.camera.text(8, 24, 'no camera image', color='white',
                                             fontsize=10)
