@@ -41,7 +41,7 @@ clearing_rotation_allowed: true
 costmap_publish_frequency: 1.0
 
 # --- costmap (costmap_2d names) ---
-# Robot footprint in base_footprint, m (TurtleBot3 Waffle).
+# Robot footprint in base_footprint, m. Default: the TurtleBot3 Waffle's (below).
 footprint: [[-0.205, -0.145], [-0.205, 0.145], [0.077, 0.145], [0.077, -0.145]]
 # The footprint keeps this margin from laser obstacles (a laser hit marks the whole 5 cm cell
 # it falls in, so the surface may be anywhere in it; static walls are kept off by
