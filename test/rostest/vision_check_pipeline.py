@@ -20,11 +20,13 @@ class TestVisionPipeline(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('vision_check_pipeline')
         cls.lock = threading.Lock()
-        cls.images, cls.infos, cls.transforms, cls.vertices = [], [], [], []
+        cls.images, cls.infos, cls.transforms, cls.vertices, cls.drawn = [], [], [], [], []
+        cls.expect_drawn = rospy.get_param('~expect_fiducial_images', False)
         rospy.Subscriber('/follower/camera/rgb/image_raw', Image, cls.keep(cls.images))
         rospy.Subscriber('/follower/camera/rgb/camera_info', CameraInfo, cls.keep(cls.infos))
         rospy.Subscriber('/fiducial_transforms', FiducialTransformArray, cls.keep(cls.transforms))
         rospy.Subscriber('/fiducial_vertices', FiducialArray, cls.keep(cls.vertices))
+        rospy.Subscriber('/fiducial_images', Image, cls.keep(cls.drawn))
 
     @classmethod
     def keep(cls, store):
@@ -78,6 +80,19 @@ class TestVisionPipeline(unittest.TestCase):
             self.assertAlmostEqual(t.transform.translation.x, 0.0, delta=0.02)
             self.assertGreater(t.fiducial_area, 1000.0)
             self.assertLess(t.image_error, 1.0)
+
+    def test_fiducial_images_only_when_asked(self):
+        self.wait_for(lambda: sum(1 for m in self.transforms if m.transforms) >= 10,
+                      '10 detections')
+        with self.lock:
+            drawn = list(self.drawn)
+            image_stamps = {m.header.stamp for m in self.images}
+        if not self.expect_drawn:
+            self.assertEqual(drawn, [])
+            return
+        self.assertGreater(len(drawn), 0)
+        self.assertEqual(drawn[-1].encoding, 'bgr8')
+        self.assertIn(drawn[-1].header.stamp, image_stamps)
 
 
 if __name__ == '__main__':
