@@ -65,6 +65,46 @@ def bench_planners(costmap, planner, grid, pairs):
     return ompl_times, grid_times, ratios, failures
 
 
+def robot_outline(centre, half=0.15, step=0.05):
+    """Laser hits on the outline of a robot-sized square standing at centre."""
+    n = round(2 * half / step)
+    cx, cy = centre
+    points = []
+    for i in range(n + 1):
+        t = -half + i * step
+        points += [(cx + t, cy - half), (cx + t, cy + half)]
+        points += [(cx - half, cy + t), (cx + half, cy + t)]
+    return points
+
+
+def bench_blocked(costmap, planner, grid, pairs):
+    """Another robot stands on the middle of each roadmap plan: RRT-Connect plans around it."""
+    times, ratios, failures, fallbacks = [], [], 0, 0
+    for start, goal in pairs:
+        free = planner.plan(start, goal)
+        centre = free['path'][len(free['path']) // 2]
+        if min(math.dist(centre, p) for p in (start, goal)) < 1.0:
+            continue
+        hits = robot_outline(centre)
+        costmap.update_laser(centre, hits, [True] * len(hits))
+        result = planner.plan(start, goal)
+        optimum = grid.plan(start, goal)
+        costmap.clear_laser_obstacles()
+        if not optimum:
+            continue  # the obstacle closed the only way: not a reachable pair any more
+        times.append(result['time'])
+        fallbacks += not result['from_roadmap']
+        if result['ok']:
+            ratios.append(result['length'] / path_length(optimum))
+        else:
+            failures += 1
+    return times, ratios, failures, fallbacks
+
+
+def rrt_planning_attempts():
+    return 4  # PlannerParams::planning_attempts, as in config/navigation.yaml
+
+
 def bench_controller(costmap, pairs, limit_s, controller):
     errors, finished, durations = [], 0, []
     for start, goal in pairs:
@@ -120,6 +160,23 @@ def main():
         print(f"path length / grid optimum: mean {statistics.mean(ratios):.3f}, "
               f"median {statistics.median(ratios):.3f}, P95 {percentile(ratios, 95):.3f}, "
               f"max {max(ratios):.3f}, pairs above 1.10: {sum(r > 1.10 for r in ratios)}")
+
+    times, blocked_ratios, blocked_failures, fallbacks = bench_blocked(costmap, planner, grid,
+                                                                       pairs)
+    print(f"with a robot-sized laser obstacle on the plan ({len(times)} pairs, "
+          f"{fallbacks} planned by RRT-Connect): median {statistics.median(times) * ms:.1f} ms, "
+          f"P95 {percentile(times, 95) * ms:.1f} ms, success {len(times) - blocked_failures}/"
+          f"{len(times)}, length / grid optimum median {statistics.median(blocked_ratios):.3f}, "
+          f"P95 {percentile(blocked_ratios, 95):.3f}")
+
+    rrt = _nav.OmplPlanner(costmap, roadmap_milestones=0)
+    rrt_times, _, rrt_ratios, rrt_failures = bench_planners(costmap, rrt, grid, pairs)
+    print(f"ablation, RRT-Connect alone (no roadmap, {rrt_planning_attempts()} attempts): "
+          f"median {statistics.median(rrt_times) * ms:.1f} ms, P95 "
+          f"{percentile(rrt_times, 95) * ms:.1f} ms, success {len(pairs) - len(rrt_failures)}/"
+          f"{len(pairs)}, length / grid optimum mean {statistics.mean(rrt_ratios):.3f}, P95 "
+          f"{percentile(rrt_ratios, 95):.3f}, max {max(rrt_ratios):.3f}, pairs above 1.10: "
+          f"{sum(r > 1.10 for r in rrt_ratios)}")
 
     for label, controller in (("follower (0.26 m/s)", {}),
                               ("leader (0.18 m/s)", {"max_vel_x": 0.18})):
