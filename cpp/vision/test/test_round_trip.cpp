@@ -111,3 +111,56 @@ TEST(RoundTrip, ImageErrorAndAreaAsArucoDetectDefinesThem) {
 }  // namespace
 }  // namespace vision
 }  // namespace leader_follower
+
+namespace leader_follower {
+namespace vision {
+namespace {
+
+// The leader driving away shows its back face (x -0.05 m, yaw pi) to the follower.
+TEST(RoundTrip, BackFaceOfALeaderDrivingAway) {
+  const Renderer renderer(test::roomMap(), Appearance(), true);
+  const PinholeCamera camera = test::vga();
+  const Eigen::Isometry3d follower = test::planarPose(0.0, 0.0, 0.0);
+  const Eigen::Isometry3d leader = test::planarPose(1.5, 0.1, 0.2);
+  const Eigen::Isometry3d back = uprightPlateOffset(-0.05, 0.0, 0.30, M_PI);
+  Scene scene;
+  scene.robots = {{"follower", follower}, {"leader", leader}};
+  scene.plates = {{"leader", uprightPlateOffset(-0.04, 0.0, 0.30, 0.0), 0, 0, 0.15, 0.05},
+                  {"leader", back, 0, 0, 0.15, 0.05}};
+  const Eigen::Isometry3d camera_in_map = follower * waffleCameraMount();
+  cv::Mat image;
+  renderer.render(scene, camera_in_map, camera, "follower", &image);
+  FiducialDetector detector(DetectorConfig{});
+  const auto found = detector.detect(image, &camera, 0.0);
+  ASSERT_EQ(found.size(), 1u);
+  const Eigen::Isometry3d truth = camera_in_map.inverse() * leader * back;
+  EXPECT_LT((found[0].translation - truth.translation()).norm(), 0.02);
+  EXPECT_LT(found[0].rotation.angularDistance(Eigen::Quaterniond(truth.linear())), 3.0 * kDeg);
+}
+
+// Noise, blur and dim light cost some accuracy but keep the pose within the limits at 2 m.
+TEST(RoundTrip, SensorEffectsKeepThePose) {
+  Renderer renderer(test::roomMap(), Appearance(), true);
+  SensorEffects effects;
+  effects.noise_sd = 3.0;
+  effects.blur_sigma = 0.7;
+  effects.brightness = 0.7;
+  renderer.setEffects(effects);
+  const PinholeCamera camera = test::vga();
+  cv::Mat image;
+  for (double off_axis_deg : {0.0, 30.0}) {
+    const auto view = frontPlateView(2.0, off_axis_deg * kDeg);
+    renderer.render(view.scene, view.camera_in_map, camera, "follower", &image);
+    FiducialDetector detector(DetectorConfig{});
+    const FiducialDetection d = find(detector.detect(image, &camera, 0.0), 0);
+    ASSERT_TRUE(d.has_pose) << off_axis_deg;
+    EXPECT_LT((d.translation - view.marker_in_camera.translation()).norm(), 0.02);
+    EXPECT_LT(std::abs(markerYaw(d.rotation.toRotationMatrix()) -
+                       markerYaw(view.marker_in_camera.linear())),
+              3.0 * kDeg);
+  }
+}
+
+}  // namespace
+}  // namespace vision
+}  // namespace leader_follower
