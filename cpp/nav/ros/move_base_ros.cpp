@@ -46,6 +46,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   costmap_pub_ =
       nh_.advertise<nav_msgs::OccupancyGrid>("move_base/global_costmap/costmap", 1, true);
   goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
+  current_goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
   server_ = std::make_unique<Server>(nh_, "move_base", false);
   server_->registerGoalCallback([this] { onGoal(); });
   server_->registerPreemptCallback([this] { onPreempt(); });
@@ -130,21 +131,23 @@ void MoveBaseRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   if (costmap_) costmap_->updateLaser(origin, beams);
 }
 
-bool MoveBaseRos::robotPose(Pose2D* pose, std::string* error) const {
+bool MoveBaseRos::robotPose(Pose2D* pose, std::string* error, bool* fresh) const {
   try {
     const geometry_msgs::TransformStamped t =
         tf_buffer_.lookupTransform(params_.global_frame, params_.robot_base_frame, ros::Time(0));
     const ros::Time now = ros::Time::now();
-    if (!now.isZero() && (now - t.header.stamp).toSec() > params_.transform_tolerance) {
+    const bool is_fresh =
+        now.isZero() || (now - t.header.stamp).toSec() <= params_.transform_tolerance;
+    if (fresh) *fresh = is_fresh;
+    if (!is_fresh)
       *error = "the robot pose (" + params_.global_frame + " -> " + params_.robot_base_frame +
                ") is older than transform_tolerance";
-      return false;
-    }
     *pose = {t.transform.translation.x, t.transform.translation.y,
              tf2::getYaw(t.transform.rotation)};
     return true;
   } catch (const tf2::TransformException& e) {
     *error = std::string("no robot pose: ") + e.what();
+    if (fresh) *fresh = false;
     return false;
   }
 }
@@ -188,7 +191,8 @@ void MoveBaseRos::onGoal() {
   const auto goal = server_->acceptNewGoal();  // a running goal becomes PREEMPTED
   Pose2D target, robot;
   std::string error = toGlobal(goal->target_pose, &target);
-  if (error.empty()) robotPose(&robot, &error);
+  std::string stale;  // planning from a slightly old pose is fine; controlling is not
+  if (error.empty() && !robotPose(&robot, &stale)) error = stale;
   bool was_serving = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -199,7 +203,17 @@ void MoveBaseRos::onGoal() {
       error = navigator_->start(robot, target, ros::Time::now().toSec());
     }
     serving_ = error.empty();
-    if (serving_) publishPlan(navigator_->plan(), ros::Time::now());
+    if (serving_) {
+      stale_since_ = -1.0;
+      publishPlan(navigator_->plan(), ros::Time::now());
+      geometry_msgs::PoseStamped current;
+      current.header.frame_id = params_.global_frame;
+      current.header.stamp = ros::Time::now();
+      current.pose.position.x = target.x;
+      current.pose.position.y = target.y;
+      current.pose.orientation = yawQuaternion(target.theta);
+      current_goal_pub_.publish(current);
+    }
   }
   if (error.empty()) return;
   ROS_WARN("move_base: goal (%.2f, %.2f) in '%s' aborted: %s", goal->target_pose.pose.position.x,
@@ -232,10 +246,19 @@ void MoveBaseRos::onControl(const ros::TimerEvent&) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!serving_) return;
-    if (!robotPose(&robot, &pose_error)) {
+    bool fresh = false;
+    robotPose(&robot, &pose_error, &fresh);
+    if (!fresh) {
+      // Skip the cycle (the simulator stops a robot without commands); give up only when the
+      // pose stays missing or old for controller_patience.
+      if (stale_since_ < 0.0) stale_since_ = now;
+      if (now - stale_since_ <= params_.navigator.controller_patience) return;
+      pose_error += " for controller_patience";
       navigator_->cancel();
       serving_ = false;
     } else {
+      pose_error.clear();
+      stale_since_ = -1.0;
       const uint64_t version = navigator_->planVersion();
       step = navigator_->update(robot, now, dt);
       if (navigator_->planVersion() != version) publishPlan(navigator_->plan(), ros::Time::now());
@@ -277,10 +300,12 @@ bool MoveBaseRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan:
   Pose2D start, goal;
   std::string error = toGlobal(req.goal, &goal);
   if (error.empty()) {
-    if (stripSlash(req.start.header.frame_id).empty())
-      robotPose(&start, &error);
-    else
+    std::string stale;
+    if (stripSlash(req.start.header.frame_id).empty()) {
+      if (!robotPose(&start, &stale)) error = stale;
+    } else {
       error = toGlobal(req.start, &start);
+    }
   }
   PlanResult result;
   {

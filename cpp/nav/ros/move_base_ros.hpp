@@ -43,8 +43,10 @@ class MoveBaseRos {
   void onControl(const ros::TimerEvent& event);
   void onPublishCostmap(const ros::TimerEvent& event);
 
-  // The robot's pose in the global frame; false (with the reason) when tf has none.
-  bool robotPose(Pose2D* pose, std::string* error) const;
+  // The robot's latest pose in the global frame; false (with the reason) when tf has none.
+  // *fresh (optional) tells whether it is within transform_tolerance of now; when it is not,
+  // *error says so.
+  bool robotPose(Pose2D* pose, std::string* error, bool* fresh = nullptr) const;
   // A PoseStamped checked and expressed in the global frame, or the reason it is refused.
   std::string toGlobal(const geometry_msgs::PoseStamped& in, Pose2D* out) const;
   void stopRobot();
@@ -54,7 +56,7 @@ class MoveBaseRos {
   MoveBaseParams params_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher cmd_pub_, plan_pub_, costmap_pub_, goal_pub_;
+  ros::Publisher cmd_pub_, plan_pub_, costmap_pub_, goal_pub_, current_goal_pub_;
   ros::Subscriber map_sub_, scan_sub_, odom_sub_, simple_goal_sub_;
   ros::ServiceServer make_plan_srv_;
   ros::Timer control_timer_, costmap_timer_;
@@ -66,6 +68,7 @@ class MoveBaseRos {
   Twist odom_twist_;
   bool serving_ = false;
   double last_control_ = -1.0;
+  double stale_since_ = -1.0;
   uint64_t published_costmap_version_ = ~0ull;
 };
 
