@@ -39,4 +39,11 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_nav leader_follower_nav gtest_main)
   target_compile_definitions(test_nav PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The controller on the world simulator, when the world component is part of the build.
+  if(TARGET leader_follower_world)
+    catkin_add_gtest(test_nav_world test/test_nav_world.cpp
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    target_link_libraries(test_nav_world leader_follower_nav leader_follower_world gtest_main)
+    target_compile_definitions(test_nav_world PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 endif()
