@@ -101,7 +101,9 @@ class Reader {
  private:
   [[noreturn]] void fail(const std::string& key, XmlRpc::XmlRpcValue& raw,
                          const std::string& rule) const {
-    throw std::invalid_argument("parameter " + pnh_.resolveName(key) + " = '" + raw.toXml() +
+    std::ostringstream text;
+    text << raw;
+    throw std::invalid_argument("parameter " + pnh_.resolveName(key) + " = '" + text.str() +
                                 "': " + rule);
   }
 
