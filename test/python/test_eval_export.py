@@ -109,3 +109,32 @@ def test_bad_inputs_exit_2_with_reason(tmp_path, capsys):
     bad.write_text('target_band: [3, 1]\n')
     assert export.main([empty, '--config', str(bad)]) == 2
     assert 'bad.yaml: target_band = [3, 1]' in capsys.readouterr().err
+
+
+def test_recorded_evaluator_summary_wins_over_a_lossy_bag(tmp_path, capsys):
+    from std_msgs.msg import String
+
+    from leader_follower.evaluation.config import EvaluatorConfig
+    from leader_follower.evaluation.metrics import compute_metrics
+    from leader_follower.evaluation.runlog import RunLog
+
+    stream = synthetic.events(pose_rate=20.0)
+    config = EvaluatorConfig(target_band=(0.8, 1.2))
+    summary = {'outcome': 'completed', 'parameters': {**vars(config), 'target_band': [0.8, 1.2]},
+               **compute_metrics(synthetic.fill_log(RunLog(), stream), config, 34.0, 9.0)}
+    path = str(tmp_path / 'lossy.bag')
+    with rosbag.Bag(path, 'w') as bag:
+        for seq, event in enumerate(stream):
+            if event[1] == 'mode' and event[2][0] == 'stopped':
+                continue  # lost by the recorder
+            for topic, msg in to_messages(event, seq):
+                bag.write(topic, msg, synthetic_msgs_time(event[0]))
+        bag.write('/evaluation/summary', String(json.dumps(summary)), synthetic_msgs_time(34.0))
+    assert export.main([path, '--out', str(tmp_path / 'x'), '--video', 'none']) == 0
+    printed = capsys.readouterr().out
+    assert 'lossy.bag (the evaluator)' in printed and '9.00' in printed
+    from_bag = json.loads((tmp_path / 'x' / 'metrics_from_bag.json').read_text())
+    assert from_bag['sim_time']['end'] == pytest.approx(34.0)
+    assert from_bag['distance']['band'] == [0.8, 1.2]
+    assert from_bag['mode_time']['stopped'] == 0.0
+    assert summary['mode_time']['stopped'] == pytest.approx(1.0)

@@ -1,5 +1,6 @@
 """Reads a run's bag (launch/record.launch) into a RunLog, the map and camera frames."""
 import collections
+import json
 import math
 
 import numpy as np
@@ -38,6 +39,17 @@ def grid_from_occupancy(msg):
     data = np.array(msg.data, dtype=np.int8).reshape(msg.info.height, msg.info.width)
     origin = msg.info.origin.position
     return Grid(data, msg.info.resolution, origin.x, origin.y)
+
+
+def read_summary(path):
+    """The evaluator's metrics recorded on /evaluation/summary, or None."""
+    with open_bag(path) as bag:
+        for _, msg, _ in bag.read_messages(topics=['/evaluation/summary']):
+            try:
+                return json.loads(msg.data)
+            except ValueError as error:
+                raise BagError(f'{path}: /evaluation/summary is not JSON ({error})') from error
+    return None
 
 
 def read_run(path, leader='leader', follower='follower', fiducial_id=0):

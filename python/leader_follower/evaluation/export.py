@@ -5,6 +5,9 @@
 
 Writes DIR/top_down.png, DIR/distance.png, DIR/run.mp4 (or run.gif) and
 DIR/metrics_from_bag.json; exit status 0, or 2 with a one-line reason on bad input.
+When the bag holds the evaluator's /evaluation/summary, the pictures show its metrics and
+mode changes (the bag's own figures still go to metrics_from_bag.json), with its
+parameters (unless --config) and its end of the run.
 """
 import argparse
 import os
@@ -16,6 +19,7 @@ import yaml
 from leader_follower.evaluation import bag_reader, plots, video
 from leader_follower.evaluation.config import ConfigError, EvaluatorConfig, load_config
 from leader_follower.evaluation.metrics import compute_metrics, distance_series
+from leader_follower.evaluation.runlog import ModeChange
 from leader_follower.evaluation.summary import format_table, summary_rows, write_json
 
 
@@ -55,8 +59,16 @@ def load_grid(path):
     return bag_reader.Grid(grid.data, grid.resolution, grid.origin_x, grid.origin_y)
 
 
+def _recorded_config(summary):
+    """The evaluator's parameters as recorded in its summary (keys this version knows)."""
+    known = set(vars(EvaluatorConfig()))
+    values = {k: v for k, v in (summary or {}).get('parameters', {}).items() if k in known}
+    return load_config(values, '/evaluation/summary in the bag')
+
+
 def export(args):
-    config = load_evaluator_config(args.config)
+    summary = bag_reader.read_summary(args.bag)
+    config = load_evaluator_config(args.config) if args.config else _recorded_config(summary)
     log, grid, frame_times = bag_reader.read_run(args.bag, config.leader, config.follower,
                                                  config.fiducial_id)
     if args.map:
@@ -64,9 +76,15 @@ def export(args):
     out = args.out or os.path.splitext(os.path.abspath(args.bag))[0] + '_export'
     os.makedirs(out, exist_ok=True)
     end = log.last_time()
+    if summary is not None:
+        end = min(end, summary['sim_time']['end'])
     metrics = {'outcome': 'from_bag', **compute_metrics(log, config, end)}
     written = [os.path.join(out, 'metrics_from_bag.json')]
     write_json(written[0], metrics)
+    if summary is not None:
+        # The evaluator saw every message; a bag recorded under load may miss some.
+        metrics = summary
+        log.modes = [ModeChange(m['t'], m['mode'], m['reason']) for m in summary['mode_changes']]
     written.append(os.path.join(out, 'top_down.png'))
     plots.top_down(written[-1], log, grid, metrics, os.path.basename(args.bag))
     times, distance, _ = distance_series(log, metrics['sim_time']['start'], end,
@@ -81,7 +99,8 @@ def export(args):
                              args.video)
         print(f'[export_bag] {count} video frames from {len(frame_times)} camera images '
               f'in {time.monotonic() - began:.1f} s')
-    print(format_table(summary_rows(metrics), f'{os.path.basename(args.bag)} (from the bag)'))
+    source = 'the evaluator' if summary is not None else 'the bag'
+    print(format_table(summary_rows(metrics), f'{os.path.basename(args.bag)} ({source})'))
     for path in written:
         print(f'[export_bag] wrote {path}')
     return 0
