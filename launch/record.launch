@@ -16,8 +16,8 @@
        /fiducial_transforms /fiducial_vertices /world/contacts
        $(arg l)/mission_state $(arg f)/mode /evaluation/markers /evaluation/summary
        $(arg camera)/image_raw_throttle $(arg camera)/camera_info_throttle
-       $(arg l)/ground_truth $(arg l)/odom $(arg l)/scan $(arg l)/cmd_vel
-       $(arg f)/ground_truth $(arg f)/odom $(arg f)/scan $(arg f)/cmd_vel
+       $(arg l)/ground_truth $(arg l)/scan $(arg l)/cmd_vel
+       $(arg f)/ground_truth $(arg f)/scan $(arg f)/cmd_vel
        $(arg l)/move_base/NavfnROS/plan $(arg l)/move_base/global_costmap/costmap
        $(arg l)/move_base/goal $(arg l)/move_base/result $(arg l)/move_base_simple/goal
        $(arg f)/move_base/NavfnROS/plan $(arg f)/move_base/global_costmap/costmap
