@@ -42,6 +42,9 @@ def run(name, node_class, anonymous=False):
     except (ValueError, NodeConfigError) as error:
         rospy.logfatal(str(error))
         return 1
+    except rospy.ROSTimeMovedBackwardsException:
+        rospy.logerr('%s: sim time moved backwards (a /world/reset?); stopping', name)
+        return 1
     except rospy.ROSInterruptException:
         return 0
     return 0 if code is None else code

@@ -32,7 +32,7 @@ class FiducialBroadcasterNode:
 
     def run(self):
         if self.report_rate > 0:
-            rospy.Timer(rospy.Duration(1.0 / self.report_rate), self.report)
+            rospy.Timer(rospy.Duration(1.0 / self.report_rate), self.report, reset=True)
         rospy.spin()
         return 0
 

@@ -71,7 +71,7 @@ class FollowerNode:
         self.machine = FollowerMachine(self.params, rospy.get_time())
         self.publish_mode(self.machine.mode, self.machine.reason)
         rospy.loginfo('follower: mode %s: %s', self.machine.mode, self.machine.reason)
-        rospy.Timer(rospy.Duration(1.0 / self.rate), self.tick)
+        rospy.Timer(rospy.Duration(1.0 / self.rate), self.tick, reset=True)
         rospy.spin()
         return 0
 

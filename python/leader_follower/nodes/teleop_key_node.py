@@ -34,7 +34,7 @@ class TeleopKeyNode:
         fd = sys.stdin.fileno() if fd is None else fd
         saved = termios.tcgetattr(fd)
         print(self.keys.help())
-        rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish)
+        rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish, reset=True)
         try:
             tty.setraw(fd)
             while not rospy.is_shutdown():
