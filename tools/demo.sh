@@ -1,21 +1,46 @@
 #!/bin/bash
-# The README's demo command. Until the mission launch exists this runs the most complete
-# real part of the stack: it loads the default world's map through the C++ core.
-set -euo pipefail
+# make demo: the whole mission on the small house, headless, recorded to a bag, then the
+# pictures and the video made from the bag. LF_DEMO_ARGS adds mission.launch arguments
+# (e.g. LF_DEMO_ARGS="real_time_factor:=10 seed:=3"); LF_DEMO_OUT sets the output folder.
+set -uo pipefail
 export PATH="/usr/bin:$PATH"
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 ws="${LF_WS:-$repo/build/ws}"
 set +u
+# shellcheck disable=SC1091
 source "$ws/devel/setup.bash"
 set -u
-echo "[demo] the mission launch is not built yet (issue 7); loading the small house map"
-/usr/bin/python3 - "$repo/maps/small_house.yaml" <<'PY'
-import sys
-import numpy as np
-from leader_follower import _core
-grid = _core.load_occupancy_map(sys.argv[1])
-data = grid.data
-print(f'[demo] {sys.argv[1]}: {grid.width} x {grid.height} cells at {grid.resolution} m, '
-      f'free {np.count_nonzero(data == 0)}, occupied {np.count_nonzero(data == 100)}, '
-      f'unknown {np.count_nonzero(data == -1)}')
-PY
+export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
+port="${LF_DEMO_PORT:-11511}"
+export ROS_MASTER_URI="http://127.0.0.1:$port"
+out="${LF_DEMO_OUT:-$repo/output/demo-$(date -u +%Y%m%d-%H%M%S)}"
+mkdir -p "$out"
+export ROS_HOME="$out/ros_home"
+
+echo "[demo] running the mission headless (roslaunch log: $out/roslaunch.log)"
+# shellcheck disable=SC2086
+roslaunch -p "$port" leader_follower mission.launch output_dir:="$out" ${LF_DEMO_ARGS:-} \
+  >"$out/roslaunch.log" 2>&1
+grep -E 'leader: |follower: mode|\[evaluator\]' "$out/roslaunch.log" | sed 's/^/  /'
+if [[ ! -f "$out/metrics.json" ]]; then
+  echo "[demo] FAILED: the mission wrote no metrics.json; see $out/roslaunch.log"
+  exit 1
+fi
+cat "$out/summary.txt"
+
+echo "[demo] exporting pictures and video from the bag"
+if ! /usr/bin/python3 "$repo/python/scripts/export_bag" "$out/mission.bag" --out "$out" \
+    >"$out/export.log" 2>&1; then
+  echo "[demo] FAILED: export from the bag; see $out/export.log"
+  exit 1
+fi
+echo "[demo] outputs in $out:"
+(cd "$out" && ls -1 metrics.json summary.txt mission.bag ./*.png ./*.mp4 ./*.gif 2>/dev/null |
+  sed 's/^/  /')
+echo "[demo] to replay in rviz on a machine with a display:"
+echo "  roscore & rosparam set use_sim_time true"
+echo "  rviz -d $repo/config/mission.rviz & rosbag play --clock $out/mission.bag"
+outcome="$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["outcome"])' \
+  "$out/metrics.json")"
+echo "[demo] outcome: $outcome"
+[[ "$outcome" == completed ]]
