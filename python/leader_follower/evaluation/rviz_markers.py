@@ -7,6 +7,7 @@ _ROOM = ColorRGBA(0.1, 0.5, 1.0, 0.8)
 _GOAL = ColorRGBA(1.0, 0.8, 0.0, 0.9)
 _LOSS = ColorRGBA(1.0, 0.5, 0.0, 0.9)
 _HIT = ColorRGBA(1.0, 0.0, 0.0, 0.9)
+_TEXT = ColorRGBA(0.05, 0.05, 0.05, 1.0)
 
 
 def _marker(stamp, ns, index, kind, color, scale):
@@ -27,7 +28,7 @@ def build_markers(stamp, rooms, goal, losses, hits):
         disc = _marker(stamp, 'rooms', i, Marker.CYLINDER, _ROOM, 0.3)
         disc.scale.z = 0.02
         disc.pose.position = Point(x, y, 0.01)
-        label = _marker(stamp, 'room_names', i, Marker.TEXT_VIEW_FACING, _ROOM, 0.25)
+        label = _marker(stamp, 'room_names', i, Marker.TEXT_VIEW_FACING, _TEXT, 0.25)
         label.pose.position = Point(x, y, 0.4)
         label.text = name
         array.markers += [disc, label]
