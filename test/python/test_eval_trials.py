@@ -33,14 +33,15 @@ def test_aggregate_mean_min_max_and_missing_runs():
 
 
 def test_bad_arguments_are_refused(capsys):
-    for argv in (['--runs', '0'], ['--base-port', '80'], ['seed=3']):
+    for argv in (['--runs', '0'], ['--base-port', '80'], ['--launch', '/no/such.launch'],
+                 ['seed=3']):
         with pytest.raises(SystemExit) as stop:
             trials_runner.parse_args(argv)
         assert stop.value.code == 2
     assert "name:=value, got 'seed=3'" in capsys.readouterr().err
 
 
-LAUNCH = ['--launch', 'leader_follower', 'eval_trial_standin.launch']
+LAUNCH = ['--launch', 'eval_trial_standin.launch']
 
 
 def test_two_parallel_runs_on_their_own_masters(tmp_path, capsys):
@@ -51,7 +52,8 @@ def test_two_parallel_runs_on_their_own_masters(tmp_path, capsys):
     assert status == 0, printed
     summary = json.loads((out / 'trials.json').read_text())
     assert summary['outcomes'] == {'completed': 2}
-    assert sorted(r['port'] for r in summary['runs']) == [11731, 11732]
+    ports = sorted(r['port'] for r in summary['runs'])
+    assert ports[0] >= 11731 and ports[0] < ports[1]  # busy ports are skipped
     rooms = summary['aggregate']['rooms.reached']
     assert rooms['mean'] == rooms['min'] == rooms['max'] == 2.0
     assert summary['aggregate']['real_time_factor']['min'] > 1.0

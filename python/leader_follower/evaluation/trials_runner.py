@@ -2,9 +2,10 @@
 own master on its own port, summarised in one table (mean / min / max of every metric).
 
     run_trials [--runs N] [--parallel P] [--seed S] [--out DIR] [--timeout S]
-               [--base-port PORT] [--launch PKG FILE | --launch PATH] [name:=value ...]
+               [--base-port PORT] [--package PKG] [--launch FILE] [name:=value ...]
 
 Run i starts `roslaunch -p PORT+i PKG FILE seed:=S+i output_dir:=DIR/run_i name:=value`
+(PKG FILE: leader_follower mission.launch by default; a FILE with a / is a path)
 with ROS_MASTER_URI=http://127.0.0.1:PORT+i and ROS_HOME=DIR/run_i/ros_home, and is read
 back from DIR/run_i/metrics.json (the evaluator's). Writes DIR/trials.json and
 DIR/trials.txt. Exit status 0 when every run completed, 1 otherwise, 2 on bad arguments.
@@ -33,8 +34,9 @@ def parse_args(argv):
     parser.add_argument('--out', default='trials', help='output folder (default ./trials)')
     parser.add_argument('--timeout', type=float, default=1800.0, help='wall s per run')
     parser.add_argument('--base-port', type=int, default=11611)
-    parser.add_argument('--launch', nargs='+', default=['leader_follower', 'mission.launch'],
-                        metavar='PKG FILE', help='package and launch file, or a launch path')
+    parser.add_argument('--package', default='leader_follower', help='package of --launch')
+    parser.add_argument('--launch', default='mission.launch',
+                        help='launch file of --package, or a path to one (has a /)')
     parser.add_argument('--seed-arg', default='seed', help='launch argument for the seed')
     parser.add_argument('--output-arg', default='output_dir',
                         help='launch argument for the run folder')
@@ -44,8 +46,8 @@ def parse_args(argv):
         parser.error(f'--runs {args.runs} and --parallel {args.parallel} must be >= 1')
     if not 1024 <= args.base_port <= 65535 - args.runs:
         parser.error(f'--base-port {args.base_port}: expected 1024..{65535 - args.runs}')
-    if len(args.launch) > 2:
-        parser.error(f'--launch takes PKG FILE or a path, got {" ".join(args.launch)}')
+    if '/' in args.launch and not os.path.isfile(args.launch):
+        parser.error(f'--launch {args.launch}: no such file')
     bad = [a for a in args.launch_args if ':=' not in a]
     if bad:
         parser.error(f'launch arguments must be name:=value, got {bad[0]!r}')
@@ -85,7 +87,8 @@ def run_one(index, port, args):
     env = dict(os.environ, ROS_MASTER_URI=f'http://127.0.0.1:{port}', ROS_IP='127.0.0.1',
                ROS_HOSTNAME='127.0.0.1', ROS_HOME=os.path.join(folder, 'ros_home'))
     env.pop('ROS_NAMESPACE', None)
-    command = ['roslaunch', '-p', str(port), *args.launch,
+    where = [args.launch] if '/' in args.launch else [args.package, args.launch]
+    command = ['roslaunch', '-p', str(port), *where,
                f'{args.seed_arg}:={args.seed + index}', f'{args.output_arg}:={folder}',
                *args.launch_args]
     began = time.monotonic()
