@@ -15,4 +15,4 @@ export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
 out="${LF_BENCH_OUT:-$repo/build/bench/$(date -u +%Y%m%d-%H%M%S)}"
 echo "[bench] ${LF_TRIALS:-3} runs into $out"
 exec /usr/bin/python3 "$repo/python/scripts/run_trials" --runs "${LF_TRIALS:-3}" \
-  --parallel "${LF_PARALLEL:-1}" --out "$out" "$@" record:=false
+  --parallel "${LF_PARALLEL:-1}" --out "$out" record:=false "$@"

@@ -32,6 +32,12 @@ def test_aggregate_mean_min_max_and_missing_runs():
     assert text.splitlines()[-1] == '3 runs: 1 completed, 1 failed, 1 time_limit'
 
 
+def test_launch_arguments_mix_with_options_and_the_last_value_wins():
+    args = trials_runner.parse_args(['record:=false', '--runs', '2', 'seed_extra:=1',
+                                     'record:=true'])
+    assert args.runs == 2 and args.launch_args == ['record:=true', 'seed_extra:=1']
+
+
 def test_bad_arguments_are_refused(capsys):
     for argv in (['--runs', '0'], ['--base-port', '80'], ['--launch', '/no/such.launch'],
                  ['seed=3']):

@@ -41,7 +41,8 @@ def parse_args(argv):
     parser.add_argument('--output-arg', default='output_dir',
                         help='launch argument for the run folder')
     parser.add_argument('launch_args', nargs='*', metavar='name:=value')
-    args = parser.parse_args(argv)
+    args = parser.parse_intermixed_args(argv)
+    args.launch_args = list({a.split(':=', 1)[0]: a for a in args.launch_args}.values())
     if args.runs < 1 or args.parallel < 1:
         parser.error(f'--runs {args.runs} and --parallel {args.parallel} must be >= 1')
     if not 1024 <= args.base_port <= 65535 - args.runs:
