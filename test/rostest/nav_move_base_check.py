@@ -186,7 +186,7 @@ class MoveBaseTest(unittest.TestCase):
     def test_6_simple_goal_topic_drives_there(self):
         pub = rospy.Publisher(NS + '/move_base_simple/goal', PoseStamped, queue_size=1)
         wait_for(lambda: pub.get_num_connections() > 0, 'move_base on move_base_simple/goal')
-        pub.publish(goal_at(5.0, 2.0).target_pose)
+        pub.publish(goal_at(5.0, 2.0, frame='/map').target_pose)  # tf1-style leading slash
         wait_for(lambda: math.hypot(self.position()[0] - 5.0, self.position()[1] - 2.0) < 0.12
                  and self.speed() < 0.01, 'the leader at (5, 2)')
 
