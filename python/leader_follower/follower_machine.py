@@ -31,6 +31,9 @@ class FollowerMachine:
         self.searched_last_room = False
         self.explored_room = None     # the leader goal explore is driving to
         self._search = None           # (start time, turned angle, previous yaw, direction)
+        self._last_note = None
+        self.end_time = None          # when the tour's end was first seen
+        self._chased = False          # drove to where the leader was last seen, since
         self._out = []
 
     def step(self, inputs):
@@ -43,6 +46,14 @@ class FollowerMachine:
             self.last_room = goal
         ended = inputs.mission_ended or (goal is not None and goal.ended)
         p = self.params
+        if ended and self.end_time is None:
+            self.end_time = inputs.now
+        if ended and inputs.now - self.end_time > p.end_timeout:
+            seen = 'never seen' if self.last_leader is None or inputs.follower is None else \
+                'last seen %.2f m away' % geo.distance(inputs.follower, self.last_leader)
+            self._stop(inputs.nav, "the leader's tour ended %.0f s ago and the follower has not "
+                       'caught up (leader %s)' % (inputs.now - self.end_time, seen))
+            return self._out
         if inputs.leader is not None and is_fresh(inputs.detection_stamp, inputs.now, p.freshness):
             self._seen(inputs, ended)
         elif self.mode == DETECT_FOLLOW:
@@ -62,13 +73,15 @@ class FollowerMachine:
         self.last_goal, self.last_goal_time = pose, now
 
     def _cancel(self, nav, reason):
-        if nav == NAV_ACTIVE:
+        """Forget the goal; a finished one too, so the next tick's nav state is idle."""
+        if nav != NAV_IDLE:
             self._out.append(CancelGoal(reason))
         self.last_goal = None
 
     def _seen(self, inputs, ended):
         leader, follower = inputs.leader, inputs.follower
         self.last_leader = leader
+        self._chased, self._last_note = False, None
         if self.mode != DETECT_FOLLOW:
             age = detection_age(inputs.detection_stamp, inputs.now)
             if self.mode == ROTATE_SEARCH:
@@ -90,7 +103,8 @@ class FollowerMachine:
         p, follower, leader = self.params, inputs.follower, inputs.leader
         if gap < p.stop_distance:
             self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
-            backing = gap < p.backoff_distance
+            backing = gap < p.backoff_distance and (
+                inputs.rear_clearance is None or inputs.rear_clearance >= p.min_backoff_clearance)
             self._out.append(Velocity(-p.backoff_speed if backing else 0.0, 0.0))
             return
         if gap <= p.following_distance + p.goal_displacement:
@@ -114,12 +128,29 @@ class FollowerMachine:
             return
         if p.finish_goal_when_lost and inputs.nav == NAV_ACTIVE and self.last_goal is not None:
             return
+        if p.chase_when_lost and self._chase(inputs):
+            return
         age = detection_age(inputs.detection_stamp, inputs.now)
         if age is not None and age < p.freshness + p.lost_grace:
             return
         why = 'no marker seen yet' if age is None else \
             'marker lost: latest image %.2f s old > %.2f s' % (age, p.freshness)
         self._start_search(inputs, why)
+
+    def _chase(self, inputs):
+        """Once per loss: drive to stop_distance short of where the leader was last seen,
+        with its heading, so the camera looks the way it went (e.g. round a corner)."""
+        p, seen, follower = self.params, self.last_leader, inputs.follower
+        if self._chased or seen is None or follower is None:
+            return False
+        self._chased = True
+        if geo.distance(follower, seen) <= p.stop_distance + p.goal_displacement:
+            return False
+        goal = geo.follow_goal(follower, seen, p.stop_distance, 'leader')
+        self._send(goal, inputs.now, 'marker lost: to where the leader was last seen')
+        self._out.append(Note('marker lost: driving to where the leader was last seen '
+                              '(%.2f, %.2f)' % (seen.x, seen.y)))
+        return True
 
     def _start_search(self, inputs, reason):
         self._cancel(inputs.nav, reason)
@@ -131,7 +162,12 @@ class FollowerMachine:
         yaw = inputs.follower.yaw if inputs.follower is not None else None
         self._search = [inputs.now, 0.0, yaw, direction]
         self._enter(ROTATE_SEARCH, reason)
-        self._out.append(Velocity(0.0, direction * self.params.search_speed))
+        if not self._turn_blocked(inputs):
+            self._out.append(Velocity(0.0, direction * self.params.search_speed))
+
+    def _turn_blocked(self, inputs):
+        return inputs.turn_clearance is not None and \
+            inputs.turn_clearance < self.params.min_turn_clearance
 
     def _rotate(self, inputs, ended):
         p = self.params
@@ -143,12 +179,18 @@ class FollowerMachine:
         self._search = [start, turned, previous, direction]
         time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
         timed_out = inputs.now - start >= time_limit
-        if turned < p.search_angle and not timed_out:
+        blocked = self._turn_blocked(inputs)
+        if turned < p.search_angle and not timed_out and not blocked:
             self._out.append(Velocity(0.0, direction * p.search_speed))
             return
         self._out.append(Velocity(0.0, 0.0))
-        how = 'turned %.2f rad' % turned if not timed_out else \
-            'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
+        if blocked:
+            how = 'could not turn in place (an obstacle %.2f m from the centre) after %.2f rad' \
+                % (inputs.turn_clearance, turned)
+        elif timed_out:
+            how = 'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
+        else:
+            how = 'turned %.2f rad' % turned
         if ended and (self.searched_last_room or self.last_room is None):
             self._stop(inputs.nav, "the leader's tour has ended; the follower %s at the last "
                        "room without seeing the marker" % how)
@@ -168,7 +210,10 @@ class FollowerMachine:
         self.explored_room = self.last_room
 
     def _search_again(self, inputs, why):
-        self._out.append(Note(why + ': searching again'))
+        text = why + ': searching again'
+        if text != self._last_note:
+            self._out.append(Note(text))
+        self._last_note = text
         self._search = [inputs.now, 0.0, self._search[2], self._search[3]]
 
     def _explore_goal(self, follower):

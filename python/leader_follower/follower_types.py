@@ -24,6 +24,9 @@ class FollowerParams:
     stop_distance: float = 0.5          # m, closer than this: cancel the goal and stand still
     backoff_distance: float = 0.4       # m, closer than this: back away
     backoff_speed: float = 0.05         # m/s
+    min_backoff_clearance: float = 0.15  # m free behind the robot's rear edge to back away
+    min_turn_clearance: float = 0.32    # m from the centre to the nearest laser return to
+    #                                     turn in place (Waffle circumscribed radius 0.25)
     freshness: float = 0.3              # s (sim), an older detection counts as lost
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
     lost_grace: float = 1.0             # s (sim), stand still this long after a loss
@@ -33,8 +36,10 @@ class FollowerParams:
     search_speed: float = 0.9           # rad/s, rotate&search turn rate
     search_angle: float = 2 * math.pi   # rad, how far rotate&search turns before exploring
     catch_up_distance: float = 1.2      # m, after the tour: this close to the leader is done
+    end_timeout: float = 60.0           # s (sim) after the tour's end: stop even if not caught up
     goal_heading: str = 'leader'        # 'leader' (from the marker) or 'line_of_sight'
     finish_goal_when_lost: bool = True  # drive on to the last follow goal before searching
+    chase_when_lost: bool = True        # then to where the leader was last seen, its heading
 
     def validate(self, where='follower'):
         """Raise ValueError naming the parameter and its value."""
@@ -68,6 +73,8 @@ class Inputs:
     leader_goal: object = None              # leader_goal.LeaderGoal or None
     mission_ended: bool = False             # /leader/mission_state says the tour ended
     nav: str = NAV_IDLE
+    turn_clearance: Optional[float] = None  # m, clearance.turn_clearance of the latest scan
+    rear_clearance: Optional[float] = None  # m, clearance.rear_clearance of the latest scan
 
 
 SendGoal = namedtuple('SendGoal', 'pose reason')

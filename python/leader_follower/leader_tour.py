@@ -2,11 +2,13 @@
 from leader_follower.leader_goal import END_VALUE, goal_value
 
 
-def run_tour(rooms, navigate, announce, log, continue_after_abort=True, is_shutdown=None):
+def run_tour(rooms, navigate, announce, log, continue_after_abort=True, is_shutdown=None,
+             retries=0):
     """Drive to each room; returns (reached, failed) room-name lists.
 
     navigate(room) -> (succeeded, text) blocks until move_base answers; announce(room,
-    index, value) sets /leader_goal and the mission state (room None: the end).
+    index, value) sets /leader_goal and the mission state (room None: the end); a room that
+    fails is tried again up to `retries` times (the follower may have been in the way).
     """
     reached, failed = [], []
     for index, room in enumerate(rooms):
@@ -17,6 +19,12 @@ def run_tour(rooms, navigate, announce, log, continue_after_abort=True, is_shutd
         log('info', 'room %d/%d: driving to %s at (%.2f, %.2f)'
             % (index + 1, len(rooms), room.name, room.position[0], room.position[1]))
         succeeded, text = navigate(room)
+        for attempt in range(1, retries + 1):
+            if succeeded or (is_shutdown is not None and is_shutdown()):
+                break
+            log('warn', '%s not reached: %s; trying again (%d of %d)'
+                % (room.name, text or 'no reason given', attempt, retries))
+            succeeded, text = navigate(room)
         if succeeded:
             reached.append(room.name)
             log('info', '%s reached' % room.name)

@@ -81,7 +81,7 @@ def test_too_close_stops_and_closer_backs_off():
 
 
 def test_stale_detection_counts_as_lost_and_search_turns_within_limits():
-    run = Run(finish_goal_when_lost=False, lost_grace=0.0)
+    run = Run(finish_goal_when_lost=False, chase_when_lost=False, lost_grace=0.0)
     run.step(1.0, Pose2D(3.0, 1.0, 0.0))
     out = run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=0.31)
     change = of(out, ModeChange)[0]
@@ -92,10 +92,53 @@ def test_stale_detection_counts_as_lost_and_search_turns_within_limits():
 
 
 def test_lost_grace_stands_still_before_searching():
-    run = Run(finish_goal_when_lost=False)
+    run = Run(finish_goal_when_lost=False, chase_when_lost=False)
     run.step(1.0, Pose2D(3.0, 1.0, 0.0))
     assert not run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=1.2)
     assert of(run.step(1.6, Pose2D(3.0, 1.0, 0.0), age=1.31), ModeChange)
+
+
+def test_lost_then_chase_to_where_the_leader_was_seen_then_search():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 1.2))
+    assert not run.step(2.0)  # still driving to the follow goal
+    run.nav = NAV_SUCCEEDED
+    run.follower = Pose2D(2.2, 0.0, 0.0)
+    out = run.step(3.0)
+    chase = of(out, SendGoal)[0].pose
+    assert (chase.x, chase.y, chase.yaw) == pytest.approx((2.5, 0.0, 1.2))
+    assert 'last seen (3.00, 0.00)' in of(out, Note)[0].text
+    assert run.machine.mode == DETECT_FOLLOW
+    run.nav = NAV_SUCCEEDED
+    assert of(run.step(4.0), ModeChange)[0].mode == ROTATE_SEARCH
+
+
+def test_no_chase_when_already_there_and_chase_again_after_each_sighting():
+    run = Run(finish_goal_when_lost=False)
+    run.step(1.0, Pose2D(0.6, 0.0, 0.0))
+    assert of(run.step(2.5), ModeChange)[0].mode == ROTATE_SEARCH
+    run.step(3.0, Pose2D(3.0, 0.0, 0.0))
+    run.nav = NAV_SUCCEEDED
+    assert of(run.step(4.5), SendGoal)
+
+
+def test_blocked_turn_skips_to_explore_and_blocked_rear_holds_still():
+    run = Run()
+    run.step(3.5)
+    assert run.machine.mode == ROTATE_SEARCH
+    out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  turn_clearance=0.2))
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'could not turn in place (an obstacle 0.20 m' in change.reason
+    assert Velocity(0.0, 0.0) in out and not [v for v in of(out, Velocity) if v.angular]
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    out = run.machine.step(Inputs(2.0, run.follower, Pose2D(0.3, 0, 0), 1.95, KITCHEN, False,
+                                  NAV_ACTIVE, rear_clearance=0.1))
+    assert of(out, Velocity) == [Velocity(0.0, 0.0)]
+    out = run.machine.step(Inputs(3.0, run.follower, Pose2D(0.3, 0, 0), 2.95, KITCHEN, False,
+                                  NAV_IDLE, rear_clearance=0.5))
+    assert of(out, Velocity) == [Velocity(-0.05, 0.0)]
 
 
 def test_fresh_enough_detection_is_followed():
@@ -106,7 +149,7 @@ def test_fresh_enough_detection_is_followed():
 
 
 def test_lost_while_driving_finishes_the_goal_first():
-    run = Run()
+    run = Run(chase_when_lost=False)
     run.step(1.0, Pose2D(3.0, 0.0, 0.0))
     assert not run.step(2.0)
     run.nav = NAV_SUCCEEDED
@@ -118,7 +161,7 @@ def test_startup_grace_then_search_direction_right_when_leader_was_right():
     assert not run.step(1.0)
     out = run.step(3.5)
     assert of(out, ModeChange)[0].reason == 'no marker seen yet'
-    run = Run(finish_goal_when_lost=False)
+    run = Run(finish_goal_when_lost=False, chase_when_lost=False)
     run.step(1.0, Pose2D(3.0, -1.0, 0.0))
     assert of(run.step(2.5), Velocity)[0].angular < 0
 
@@ -177,7 +220,7 @@ def test_search_without_leader_goal_searches_again():
         out = run.step(3.5 + i * 0.2, goal=None)
         notes += of(out, Note)
     assert run.machine.mode == ROTATE_SEARCH
-    assert len(notes) >= 2 and 'no /leader_goal yet' in notes[0].text
+    assert len(notes) == 1 and 'no /leader_goal yet' in notes[0].text
     assert of(out, Velocity)[0].angular > 0
 
 
@@ -227,6 +270,17 @@ def test_stop_when_tour_ended_and_caught_up():
         of(out, Exit)[0].message
     assert of(out, CancelGoal) and Velocity(0.0, 0.0) in out
     assert run.step(4.0, Pose2D(1.1, 0.0, 0.0), goal=END) == []
+
+
+def test_tour_ended_but_never_caught_up_stops_after_end_timeout():
+    run = Run(end_timeout=30.0)
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    assert not of(run.step(10.0, goal=END), Exit)
+    assert not of(run.step(40.0, goal=END), Exit)
+    out = run.step(40.5, goal=END)
+    assert "tour ended 30 s ago and the follower has not caught up (leader last seen 3.00 m" \
+        in of(out, Exit)[0].message
+    assert run.machine.mode == STOPPED
 
 
 def test_mission_state_alone_also_ends():

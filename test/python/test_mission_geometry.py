@@ -131,3 +131,20 @@ def test_bearing_in_view_and_pose_from_transform():
     assert not geo.bearing_in_view(f, geo.Pose2D(-2, 0, 0), 0.67)
     pose = geo.pose2d_from_transform((1, 2, 0), quaternion_from_yaw(2.0))
     assert pose == pytest.approx((1, 2, 2.0))
+
+
+def test_scan_clearance_for_turning_and_backing():
+    from leader_follower import clearance
+    ranges = [math.inf] * 360
+    ranges[0] = 1.0      # 1 m straight ahead of the scanner
+    ranges[180] = 0.40   # behind the scanner
+    ranges[90] = 0.30    # to the left
+    points = clearance.scan_points(ranges, 0.0, 2 * math.pi / 360, 0.12, 3.5,
+                                   origin=(-0.064, 0.0, 0.0))
+    assert len(points) == 3
+    assert clearance.turn_clearance(points) == pytest.approx(math.hypot(0.064, 0.30), abs=1e-6)
+    assert clearance.rear_clearance(points) == pytest.approx(0.464 - 0.205, abs=1e-6)
+    assert clearance.circumscribed_radius() == pytest.approx(0.2511, abs=1e-4)
+    empty = clearance.scan_points([0.05, math.nan], 0.0, 0.1, 0.12, 3.5)
+    assert clearance.turn_clearance(empty) == math.inf
+    assert clearance.rear_clearance(empty) == math.inf

@@ -46,6 +46,16 @@ def test_tour_stops_after_abort_when_configured():
     assert rec.announced[-1][2] == ['end', []]
 
 
+def test_tour_retries_a_failed_room():
+    rec = Recorder([(False, 'blocked by an obstacle'), (True, ''), (False, 'no path'),
+                    (False, 'no path'), (True, '')])
+    reached, failed = run_tour(ROOMS, rec.navigate, rec.announce, rec.log, retries=1)
+    assert (reached, failed) == (['livingroom', 'bedroom'], ['kitchen'])
+    assert rec.driven == ['livingroom', 'livingroom', 'kitchen', 'kitchen', 'bedroom']
+    assert ('warn', 'livingroom not reached: blocked by an obstacle; trying again (1 of 1)') \
+        in rec.logs
+
+
 def test_tour_honours_shutdown():
     rec = Recorder([(True, '')] * 3)
     run_tour(ROOMS, rec.navigate, rec.announce, rec.log, is_shutdown=lambda: True)

@@ -4,8 +4,10 @@ import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Twist
+from sensor_msgs.msg import LaserScan
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
+from leader_follower import clearance
 from leader_follower import goal_geometry as geo
 from leader_follower.follower_machine import FollowerMachine
 from leader_follower.follower_types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED,
@@ -56,6 +58,10 @@ class FollowerNode:
         self.mode_pub = rospy.Publisher('/follower/mode', FollowerMode, queue_size=1, latch=True)
         self.mission_ended = False
         rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
+        self.turn_clearance = self.rear_clearance = None
+        scan_topic = private('scan_topic', '/follower/scan', where)
+        if scan_topic:
+            rospy.Subscriber(scan_topic, LaserScan, self.on_scan, queue_size=1)
         self.handle = None
         self.reported = None          # the failed goal handle already logged
         self.leader = None
@@ -77,6 +83,16 @@ class FollowerNode:
 
     def on_mission_state(self, state):
         self.mission_ended = state.ended
+
+    def on_scan(self, scan):
+        mount = self.lookup(self.base_frame, scan.header.frame_id)
+        if mount is None:
+            return
+        pose = geo.pose2d_from_transform(*transform_parts(mount))
+        points = clearance.scan_points(scan.ranges, scan.angle_min, scan.angle_increment,
+                                       scan.range_min, scan.range_max, pose)
+        self.turn_clearance = clearance.turn_clearance(points)
+        self.rear_clearance = clearance.rear_clearance(points)
 
     def lookup(self, target, source):
         try:
@@ -131,7 +147,8 @@ class FollowerNode:
         base = self.lookup(self.map_frame, self.base_frame)
         follower = geo.pose2d_from_transform(*transform_parts(base)) if base else None
         inputs = Inputs(rospy.get_time(), follower, self.leader, self.detection_stamp,
-                        self.leader_goal(), self.mission_ended, self.nav_status())
+                        self.leader_goal(), self.mission_ended, self.nav_status(),
+                        self.turn_clearance, self.rear_clearance)
         for command in self.machine.step(inputs):
             self.apply(command)
 
@@ -140,7 +157,8 @@ class FollowerNode:
             self.send_goal(command.pose)
             rospy.logdebug('follower: goal (%.2f, %.2f, %.2f): %s', *command.pose, command.reason)
         elif isinstance(command, CancelGoal):
-            if self.handle is not None:
+            if self.handle is not None and \
+                    self.handle.get_comm_state() != actionlib.CommState.DONE:
                 self.handle.cancel()
             self.handle = None
         elif isinstance(command, Velocity):

@@ -22,6 +22,9 @@ class LeaderNode:
         self.map_frame = private('map_frame', 'map', where)
         self.continue_after_abort = private('continue_after_abort', True, where)
         self.goal_timeout = private('goal_timeout', 600.0, where)
+        self.retries = private('retries', 1, where)
+        if self.retries < 0:
+            raise ValueError('leader: ~retries = %r must be >= 0' % self.retries)
         self.server_timeout = private('server_timeout', 60.0, where)
         self.start_delay = private('start_delay', 2.0, where)
         self.exit_when_done = private('exit_when_done', False, where)
@@ -42,7 +45,7 @@ class LeaderNode:
         if self.start_delay > 0:
             rospy.sleep(self.start_delay)
         run_tour(self.rooms, self.navigate, self.announce, self.log, self.continue_after_abort,
-                 rospy.is_shutdown)
+                 rospy.is_shutdown, self.retries)
         if not self.exit_when_done and not rospy.is_shutdown():
             rospy.spin()  # keeps the latched end state available to late subscribers
         return 0

@@ -1,0 +1,46 @@
+"""Room around the robot from its laser scan, for the motions the follower makes itself
+(turning in place while searching, backing away): move_base checks its own, these do not.
+"""
+import math
+
+import numpy as np
+
+# TurtleBot3 Waffle footprint in base_link (docs/architecture.md), x forward, y left, m.
+WAFFLE_FOOTPRINT = ((-0.205, -0.145), (-0.205, 0.145), (0.077, 0.145), (0.077, -0.145))
+
+
+def scan_points(ranges, angle_min, angle_increment, range_min, range_max, origin=(0, 0, 0)):
+    """Valid returns of a scan as an (n, 2) array in the robot's frame; origin is the
+    scanner's (x, y, yaw) in that frame."""
+    r = np.asarray(ranges, dtype=float)
+    angles = angle_min + angle_increment * np.arange(len(r))
+    valid = np.isfinite(r) & (r >= range_min) & (r <= range_max)
+    r, angles = r[valid], angles[valid] + origin[2]
+    return np.column_stack((origin[0] + r * np.cos(angles), origin[1] + r * np.sin(angles)))
+
+
+def turn_clearance(points):
+    """Distance from the robot's centre to the nearest return (inf with none): turning in
+    place is safe when it exceeds the footprint's circumscribed radius."""
+    if len(points) == 0:
+        return math.inf
+    return float(np.min(np.hypot(points[:, 0], points[:, 1])))
+
+
+def rear_clearance(points, footprint=WAFFLE_FOOTPRINT, margin=0.05):
+    """Free distance behind the footprint's rear edge, in a corridor as wide as the robot
+    plus margin on each side (inf with nothing behind)."""
+    xs = [p[0] for p in footprint]
+    ys = [p[1] for p in footprint]
+    rear = min(xs)
+    if len(points) == 0:
+        return math.inf
+    behind = (points[:, 0] < rear) & (points[:, 1] >= min(ys) - margin) & \
+        (points[:, 1] <= max(ys) + margin)
+    if not np.any(behind):
+        return math.inf
+    return float(np.min(rear - points[behind, 0]))
+
+
+def circumscribed_radius(footprint=WAFFLE_FOOTPRINT):
+    return max(math.hypot(x, y) for x, y in footprint)
