@@ -84,6 +84,15 @@ Twist Controller::safe(const Pose2D& pose, const Twist& cmd, double dt) const {
   return {0.0, 0.0};
 }
 
+double Controller::turnRate(double error) const {
+  // Proportional, so the turn slows down smoothly (time constant 1 / kTurnGain) and stops
+  // without overshoot; never slower than min_in_place_vel_theta.
+  constexpr double kTurnGain = 1.5;  // 1/s
+  const double rate = std::clamp(kTurnGain * std::abs(error), params_.min_in_place_vel_theta,
+                                 params_.max_vel_theta);
+  return std::copysign(rate, error);
+}
+
 Twist Controller::rotate(const Pose2D& pose, double w, double dt) {
   Twist cmd = limit({0.0, w}, dt);
   if (!trajectoryFree(pose, {0.0, cmd.w}, dt)) cmd = limit({0.0, 0.0}, dt);
@@ -113,9 +122,8 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
       return out;
     }
     out.status = ControlStatus::kRotatingToGoal;
-    const double speed =
-        std::max(params_.min_in_place_vel_theta, std::sqrt(params_.acc_lim_theta * std::abs(err)));
-    target.w = std::abs(err) <= params_.yaw_goal_tolerance ? 0.0 : std::copysign(speed, err);
+    // Aim at half the tolerance, so that the robot's lag ends inside it, not beyond.
+    target.w = std::abs(err) <= 0.5 * params_.yaw_goal_tolerance ? 0.0 : turnRate(err);
   } else {
     const double lookahead = std::clamp(last_.v * params_.lookahead_time,
                                         params_.min_lookahead_dist, params_.max_lookahead_dist);
@@ -125,11 +133,7 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
     const Pose2D local = relativePose(pose, {path_[i].x, path_[i].y, 0.0});
     const double alpha = std::atan2(local.y, local.x);
     if (std::abs(alpha) > params_.rotate_to_heading_angle) {
-      target.w = std::copysign(
-          std::max(
-              params_.min_in_place_vel_theta,
-              std::min(params_.max_vel_theta, std::sqrt(params_.acc_lim_theta * std::abs(alpha)))),
-          alpha);
+      target.w = turnRate(alpha);
     } else {
       const double l2 = std::max(local.x * local.x + local.y * local.y, 1e-6);
       const double curvature = 2.0 * local.y / l2;

@@ -26,6 +26,7 @@ std::string Navigator::start(const Pose2D& robot, const Pose2D& goal, double now
   controller_.setPlan(plan_, goal.theta);
   state_ = NavState::kFollowing;
   recovery_index_ = 0;
+  best_goal_dist_ = std::hypot(goal.x - robot.x, goal.y - robot.y);
   resetWatchdogs(robot, now);
   last_plan_check_ = now;
   return "";
@@ -141,12 +142,16 @@ NavStep Navigator::update(const Pose2D& robot, double now, double dt) {
   } else if (now - blocked_since_ > params_.controller_patience) {
     return recover(robot, now, "blocked by an obstacle");
   }
+  // Recovery starts over only after real progress towards the goal, so that an unreachable
+  // goal ends in bounded time even when the robot keeps trying other ways round.
+  const double goal_dist = std::hypot(goal_.x - robot.x, goal_.y - robot.y);
+  if (goal_dist < best_goal_dist_ - params_.oscillation_distance) {
+    best_goal_dist_ = goal_dist;
+    recovery_index_ = 0;
+  }
   if (std::hypot(robot.x - progress_pose_.x, robot.y - progress_pose_.y) >
           params_.oscillation_distance ||
       out.status == ControlStatus::kRotatingToGoal) {
-    if (std::hypot(robot.x - progress_pose_.x, robot.y - progress_pose_.y) >
-        params_.oscillation_distance)
-      recovery_index_ = 0;
     progress_pose_ = robot;
     progress_time_ = now;
   } else if (params_.oscillation_timeout > 0.0 &&

@@ -174,8 +174,14 @@ double OmplPlanner::pathCost(const Path& path) const {
 }
 
 bool OmplPlanner::pathClear(const Path& path, size_t from) const {
-  for (size_t i = from; i < path.size(); ++i)
-    if (costmap_.distanceAt(path[i].x, path[i].y) <= costmap_.inscribedRadius()) return false;
+  for (size_t i = from; i < path.size(); ++i) {
+    const double d = costmap_.distanceAt(path[i].x, path[i].y);
+    if (d <= costmap_.inscribedRadius()) return false;
+    // A laser obstacle (not the map) came closer than the plan keeps: plan around it again.
+    if (d < clearance_ - 1e-6 &&
+        d < costmap_.staticDistanceAt(path[i].x, path[i].y) - costmap_.resolution())
+      return false;
+  }
   return true;
 }
 

@@ -191,10 +191,11 @@ class MoveBaseTest(unittest.TestCase):
                  and self.speed() < 0.01, 'the leader at (5, 2)')
 
     def test_8_blocked_by_the_other_robot_recovers_then_aborts(self):
-        # The follower stands at (4, 1): the laser sees its front, not the goal cell, so the
-        # goal is accepted; the robot stops short of it, clears, rotates, then gives up.
+        # The follower stands at (4, 1), its front face at x = 4.077: a goal 0.12 m in front of
+        # it is not in an obstacle, but the leader's footprint (0.077 m ahead of its centre,
+        # plus footprint_padding) cannot get there: it stops short, clears, rotates, gives up.
         contacts = len(self.contacts)
-        state, text = self.run_goal(goal_at(4.0, 1.0), limit=150.0)
+        state, text = self.run_goal(goal_at(4.2, 1.0), limit=150.0)
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn('stuck after recovery', text)
         self.assertEqual(self.contacts[contacts:], [])  # it never drove into the follower

@@ -53,6 +53,7 @@ class Controller {
  private:
   double updateProgress(const Pose2D& pose);
   Twist limit(Twist target, double dt) const;
+  double turnRate(double error) const;
   bool trajectoryFree(const Pose2D& pose, const Twist& cmd, double dt) const;
   Twist safe(const Pose2D& pose, const Twist& cmd, double dt) const;
 

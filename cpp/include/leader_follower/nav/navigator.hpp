@@ -70,6 +70,7 @@ class Navigator {
   Path plan_;
   uint64_t plan_version_ = 0;
   int recovery_index_ = 0;
+  double best_goal_dist_ = 0.0;
   double last_plan_check_ = 0.0;
   double blocked_since_ = -1.0;
   double plan_failing_since_ = -1.0;

@@ -41,7 +41,8 @@ class OmplPlanner {
   ~OmplPlanner();
 
   PlanResult plan(const Point2D& start, const Point2D& goal);
-  // True while every point of the path from index `from` on keeps the centre collision-free.
+  // True while every point of the path from index `from` on keeps the centre collision-free
+  // and no laser obstacle has come closer to it than plan_clearance.
   bool pathClear(const Path& path, size_t from) const;
   double clearance() const { return clearance_; }
   const PlannerParams& params() const { return params_; }
