@@ -355,6 +355,8 @@ void MoveBaseRos::onPublishCostmap(const ros::TimerEvent&) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!costmap_ || costmap_->version() == published_costmap_version_) return;
+    // Latched: the first one always goes out; later ones only when someone listens.
+    if (published_costmap_version_ != ~0ull && costmap_pub_.getNumSubscribers() == 0) return;
     published_costmap_version_ = costmap_->version();
     const OccupancyMap& map = costmap_->map();
     msg.info.width = map.width;
