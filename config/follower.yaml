@@ -5,7 +5,7 @@ stop_distance: 0.5           # closer than this: cancel the goal and stand still
 backoff_distance: 0.4        # closer than this: back away at backoff_speed
 backoff_speed: 0.05          # (m/s)
 min_backoff_clearance: 0.15  # back away only with this much laser-free room behind the robot
-min_turn_clearance: 0.32     # turn in place (rotate&search) only with no laser return closer
+min_turn_clearance: 0.28     # turn in place (rotate&search) only with no laser return closer
                              #   to the centre (Waffle circumscribed radius 0.25); else explore
 freshness: 0.3               # a detection whose image stamp is older than this is lost
 startup_grace: 3.0           # wait this long for the first detection before searching
@@ -15,12 +15,13 @@ goal_heading_change: 0.35    #   less than this, rad) since the goal sent last
 min_goal_interval: 0.5       # at least this long between two goals to move_base
 search_speed: 0.9            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
 search_angle: 6.283185       # (rad) turn this far (one full turn) before exploring
-catch_up_distance: 1.2       # after the leader's tour: this close to the leader ends the run
+catch_up_distance: 1.0       # after the leader's tour: this close to the leader ends the run
+                             #   (>= following_distance + goal_displacement)
 end_timeout: 60.0            # after the leader's tour: stop anyway after this long
 goal_heading: leader         # 'leader': the leader's heading from the marker; 'line_of_sight'
 finish_goal_when_lost: true  # marker lost while driving: finish that goal, then search
-chase_when_lost: true        # then drive once to stop_distance short of where the leader was
-                             #   last seen, with its heading (it went that way)
+chase_when_lost: true        # then drive once to following_distance short of where the leader
+                             #   was last seen, with its heading (it went that way)
 heading_source: marker       # 'marker' (marker pose + attachment) or 'tf' (look up
                              #   leader_frame in tf: ground truth, for comparison only)
 leader_frame: leader_tf/base_link       # used only with heading_source tf

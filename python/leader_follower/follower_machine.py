@@ -97,9 +97,9 @@ class FollowerMachine:
             self._stop(inputs.nav, "the leader's tour has ended and the follower caught up "
                        "with it (%.2f m apart)" % gap)
             return
-        self._follow(inputs, gap)
+        self._follow(inputs, gap, ended)
 
-    def _follow(self, inputs, gap):
+    def _follow(self, inputs, gap, ended):
         p, follower, leader = self.params, inputs.follower, inputs.leader
         if gap < p.stop_distance:
             self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
@@ -117,7 +117,10 @@ class FollowerMachine:
                 return
             moved = geo.distance(goal, self.last_goal) >= p.goal_displacement or \
                 geo.heading_difference(goal, self.last_goal) >= p.goal_heading_change
-            if not moved and inputs.nav in (NAV_ACTIVE, NAV_SUCCEEDED):
+            # after the tour a reached goal that left the follower short is sent again, so
+            # that it comes within catch_up_distance and stops
+            settled = inputs.nav == NAV_ACTIVE or (inputs.nav == NAV_SUCCEEDED and not ended)
+            if not moved and settled:
                 return
         self._send(goal, inputs.now, 'leader at (%.2f, %.2f), %.2f m away'
                    % (leader.x, leader.y, gap))
@@ -138,15 +141,16 @@ class FollowerMachine:
         self._start_search(inputs, why)
 
     def _chase(self, inputs):
-        """Once per loss: drive to stop_distance short of where the leader was last seen,
-        with its heading, so the camera looks the way it went (e.g. round a corner)."""
+        """Once per loss: drive to following_distance short of where the leader was last
+        seen, with its heading, so the camera looks the way it went (e.g. round a corner).
+        Not closer: below ~0.6 m the marker leaves the camera's vertical field of view."""
         p, seen, follower = self.params, self.last_leader, inputs.follower
         if self._chased or seen is None or follower is None:
             return False
         self._chased = True
-        if geo.distance(follower, seen) <= p.stop_distance + p.goal_displacement:
+        if geo.distance(follower, seen) <= p.following_distance + p.goal_displacement:
             return False
-        goal = geo.follow_goal(follower, seen, p.stop_distance, 'leader')
+        goal = geo.follow_goal(follower, seen, p.following_distance, 'leader')
         self._send(goal, inputs.now, 'marker lost: to where the leader was last seen')
         self._out.append(Note('marker lost: driving to where the leader was last seen '
                               '(%.2f, %.2f)' % (seen.x, seen.y)))

@@ -25,7 +25,7 @@ class FollowerParams:
     backoff_distance: float = 0.4       # m, closer than this: back away
     backoff_speed: float = 0.05         # m/s
     min_backoff_clearance: float = 0.15  # m free behind the robot's rear edge to back away
-    min_turn_clearance: float = 0.32    # m from the centre to the nearest laser return to
+    min_turn_clearance: float = 0.28    # m from the centre to the nearest laser return to
     #                                     turn in place (Waffle circumscribed radius 0.25)
     freshness: float = 0.3              # s (sim), an older detection counts as lost
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
@@ -35,11 +35,11 @@ class FollowerParams:
     min_goal_interval: float = 0.5      # s (sim), between two goals sent to move_base
     search_speed: float = 0.9           # rad/s, rotate&search turn rate
     search_angle: float = 2 * math.pi   # rad, how far rotate&search turns before exploring
-    catch_up_distance: float = 1.2      # m, after the tour: this close to the leader is done
+    catch_up_distance: float = 1.0      # m, after the tour: this close to the leader is done
     end_timeout: float = 60.0           # s (sim) after the tour's end: stop even if not caught up
     goal_heading: str = 'leader'        # 'leader' (from the marker) or 'line_of_sight'
     finish_goal_when_lost: bool = True  # drive on to the last follow goal before searching
-    chase_when_lost: bool = True        # then to where the leader was last seen, its heading
+    chase_when_lost: bool = True        # then towards where the leader was last seen
 
     def validate(self, where='follower'):
         """Raise ValueError naming the parameter and its value."""
@@ -56,6 +56,11 @@ class FollowerParams:
             raise ValueError(
                 '%s: need ~backoff_distance (%r) <= ~stop_distance (%r) < ~following_distance (%r)'
                 % (where, self.backoff_distance, self.stop_distance, self.following_distance))
+        if self.catch_up_distance < self.following_distance + self.goal_displacement:
+            raise ValueError(
+                '%s: ~catch_up_distance (%r) must be >= ~following_distance + ~goal_displacement '
+                '(%r): closer than that no goal is sent, so the follower would never stop'
+                % (where, self.catch_up_distance, self.following_distance + self.goal_displacement))
         if self.goal_heading not in HEADING_MODES:
             raise ValueError('%s: ~goal_heading = %r must be one of %s'
                              % (where, self.goal_heading, ', '.join(HEADING_MODES)))

@@ -103,10 +103,10 @@ def test_lost_then_chase_to_where_the_leader_was_seen_then_search():
     run.step(1.0, Pose2D(3.0, 0.0, 1.2))
     assert not run.step(2.0)  # still driving to the follow goal
     run.nav = NAV_SUCCEEDED
-    run.follower = Pose2D(2.2, 0.0, 0.0)
+    run.follower = Pose2D(1.8, 0.0, 0.0)
     out = run.step(3.0)
     chase = of(out, SendGoal)[0].pose
-    assert (chase.x, chase.y, chase.yaw) == pytest.approx((2.5, 0.0, 1.2))
+    assert (chase.x, chase.y, chase.yaw) == pytest.approx((2.2, 0.0, 1.2))
     assert 'last seen (3.00, 0.00)' in of(out, Note)[0].text
     assert run.machine.mode == DETECT_FOLLOW
     run.nav = NAV_SUCCEEDED
@@ -115,7 +115,7 @@ def test_lost_then_chase_to_where_the_leader_was_seen_then_search():
 
 def test_no_chase_when_already_there_and_chase_again_after_each_sighting():
     run = Run(finish_goal_when_lost=False)
-    run.step(1.0, Pose2D(0.6, 0.0, 0.0))
+    run.step(1.0, Pose2D(0.95, 0.0, 0.0))
     assert of(run.step(2.5), ModeChange)[0].mode == ROTATE_SEARCH
     run.step(3.0, Pose2D(3.0, 0.0, 0.0))
     run.nav = NAV_SUCCEEDED
@@ -264,12 +264,12 @@ def test_stop_when_tour_ended_and_caught_up():
     assert run.machine.mode == DETECT_FOLLOW
     out = run.step(2.0, Pose2D(2.5, 0.0, 0.0), goal=END)
     assert not of(out, Exit)  # ended but 2.5 m away: keep following
-    out = run.step(3.0, Pose2D(1.1, 0.0, 0.0), goal=END)
+    out = run.step(3.0, Pose2D(0.95, 0.0, 0.0), goal=END)
     assert of(out, ModeChange)[0].mode == STOPPED
-    assert "tour has ended and the follower caught up with it (1.10 m apart)" in \
+    assert "tour has ended and the follower caught up with it (0.95 m apart)" in \
         of(out, Exit)[0].message
     assert of(out, CancelGoal) and Velocity(0.0, 0.0) in out
-    assert run.step(4.0, Pose2D(1.1, 0.0, 0.0), goal=END) == []
+    assert run.step(4.0, Pose2D(0.95, 0.0, 0.0), goal=END) == []
 
 
 def test_tour_ended_but_never_caught_up_stops_after_end_timeout():
@@ -281,6 +281,17 @@ def test_tour_ended_but_never_caught_up_stops_after_end_timeout():
     assert "tour ended 30 s ago and the follower has not caught up (leader last seen 3.00 m" \
         in of(out, Exit)[0].message
     assert run.machine.mode == STOPPED
+
+
+def test_after_the_tour_a_reached_goal_short_of_the_leader_is_sent_again():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    run.nav = NAV_SUCCEEDED
+    run.follower = Pose2D(2.1, 0.0, 0.0)  # within move_base's tolerance of the goal (2.2, 0)
+    assert not of(run.step(2.0, Pose2D(3.15, 0.0, 0.0)), SendGoal)  # goal moved < 0.2 m
+    run.machine.params.catch_up_distance = 1.0
+    out = run.step(3.0, Pose2D(3.15, 0.0, 0.0), goal=END)
+    assert of(out, SendGoal)[0].pose.x == pytest.approx(2.35) and not of(out, Exit)
 
 
 def test_mission_state_alone_also_ends():
@@ -310,6 +321,7 @@ def test_ended_and_lost_explores_last_room_then_stops_after_searching_it():
     ({'freshness': float('nan')}, r'~freshness = nan must be a non-negative number'),
     ({'goal_heading': 'north'}, r"~goal_heading = 'north' must be one of"),
     ({'search_angle': 0.0}, r'~search_angle = 0.0 must be positive'),
+    ({'catch_up_distance': 0.9}, r'~catch_up_distance \(0.9\) must be >= ~following_distance'),
 ])
 def test_bad_parameters_name_the_key(bad, message):
     with pytest.raises(ValueError, match=message):

@@ -4,7 +4,8 @@
 Action ~robot/move_base; it turns towards the goal, drives straight, turns to the goal's
 yaw and succeeds, commanding /<robot>/cmd_vel from tf map -> <robot>_tf/base_footprint at
 ~rate Hz of sim time. Like move_base it publishes cmd_vel only while it serves a goal
-(one zero twist when it stops), and it stops short of the other robot ahead (~other).
+(one zero twist when it stops); it stops short of the other robot ahead (~other) and
+aborts the goal when that lasts 10 s.
 """
 import math
 
@@ -18,6 +19,7 @@ from leader_follower.goal_geometry import pose2d_from_transform
 from leader_follower.transforms import normalize_angle
 
 TOLERANCE_XY, TOLERANCE_YAW, BLOCK_DISTANCE = 0.08, 0.08, 0.45
+BLOCKED_ABORT = 10.0  # s (sim) blocked before the goal is aborted, as move_base's recovery
 
 
 class StandinMoveBase:
@@ -29,7 +31,7 @@ class StandinMoveBase:
         self.buffer = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.cmd_pub = rospy.Publisher('/%s/cmd_vel' % self.robot, Twist, queue_size=1)
-        self.goal = None
+        self.goal, self.blocked_since = None, None
         self.server = actionlib.SimpleActionServer('/%s/move_base' % self.robot, MoveBaseAction,
                                                    auto_start=False)
         self.server.register_goal_callback(self.on_goal)
@@ -78,7 +80,14 @@ class StandinMoveBase:
             return
         twist = Twist()
         twist.angular.z = math.copysign(min(self.max_angular, 2.0 * abs(error)), error)
-        if gap > TOLERANCE_XY and abs(error) < 0.4 and not self.blocked(me):
+        blocked = self.blocked(me)
+        self.blocked_since = (self.blocked_since or rospy.get_time()) if blocked else None
+        if blocked and rospy.get_time() - self.blocked_since > BLOCKED_ABORT:
+            self.goal, self.blocked_since = None, None
+            self.cmd_pub.publish(Twist())
+            self.server.set_aborted(text='blocked by %s for %.0f s' % (self.other, BLOCKED_ABORT))
+            return
+        if gap > TOLERANCE_XY and abs(error) < 0.4 and not blocked:
             twist.linear.x = min(self.max_linear, 0.8 * gap)
         self.cmd_pub.publish(twist)
 

@@ -173,7 +173,9 @@ class FollowerNode:
             rospy.loginfo('follower: %s', command.text)
         elif isinstance(command, Exit):
             rospy.loginfo(command.message)
-            rospy.signal_shutdown(command.message)
+            # a moment (sim time) for the latched 'stopped' mode to reach its subscribers
+            rospy.Timer(rospy.Duration(1.0), lambda _: rospy.signal_shutdown(command.message),
+                        oneshot=True)
 
     def send_goal(self, pose):
         goal = MoveBaseGoal()
