@@ -42,6 +42,7 @@ void Navigator::resetWatchdogs(const Pose2D& robot, double now) {
   plan_failing_since_ = -1.0;
   progress_pose_ = robot;
   progress_time_ = now;
+  best_yaw_error_ = M_PI + kYawProgress;
 }
 
 bool Navigator::replan(const Pose2D& robot, std::string* error) {
@@ -149,9 +150,17 @@ NavStep Navigator::update(const Pose2D& robot, double now, double dt) {
     best_goal_dist_ = goal_dist;
     recovery_index_ = 0;
   }
+  // Turning to the goal's heading is progress only while the heading error shrinks: a turn
+  // blocked one way and then the other must not keep the watchdog quiet for ever.
+  bool turned_closer = false;
+  if (out.status == ControlStatus::kRotatingToGoal) {
+    const double yaw_error = std::abs(normalizeAngle(goal_.theta - robot.theta));
+    turned_closer = yaw_error < best_yaw_error_ - kYawProgress;
+    if (turned_closer) best_yaw_error_ = yaw_error;
+  }
   if (std::hypot(robot.x - progress_pose_.x, robot.y - progress_pose_.y) >
           params_.oscillation_distance ||
-      out.status == ControlStatus::kRotatingToGoal) {
+      turned_closer) {
     progress_pose_ = robot;
     progress_time_ = now;
   } else if (params_.oscillation_timeout > 0.0 &&

@@ -75,6 +75,8 @@ class Navigator {
   double blocked_since_ = -1.0;
   double plan_failing_since_ = -1.0;
   Pose2D progress_pose_;
+  static constexpr double kYawProgress = 0.05;  // rad of heading error that count as progress
+  double best_yaw_error_ = M_PI;
   double progress_time_ = 0.0;
   double rotated_ = 0.0;
   double last_yaw_ = 0.0;
