@@ -10,13 +10,15 @@ min_turn_clearance: 0.28     # turn in place (rotate&search) only with no laser 
 freshness: 0.3               # a detection whose image stamp is older than this is lost
 startup_grace: 3.0           # wait this long for the first detection before searching
 lost_grace: 1.0              # after a loss, stand still this long before searching
-goal_displacement: 0.2       # no new goal when it moved less than this (and the heading
+goal_displacement: 0.1       # no new goal when it moved less than this (and the heading
 goal_heading_change: 0.35    #   less than this, rad) since the goal sent last
 min_goal_interval: 0.5       # at least this long between two goals to move_base
 search_speed: 0.9            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
 search_angle: 6.283185       # (rad) turn this far (one full turn) before exploring
-catch_up_distance: 1.0       # after the leader's tour: this close to the leader ends the run
-                             #   (>= following_distance + goal_displacement)
+catch_up_distance: 0.9       # after the leader's tour: this close to the leader ends the run
+                             #   (>= following_distance + goal_displacement); 0.1 m under
+                             #   the 1.0 m the mission must end within, for the error of
+                             #   the marker-based estimate of the leader's centre
 end_timeout: 60.0            # after the leader's tour: stop anyway after this long
 goal_heading: leader         # 'leader': the leader's heading from the marker; 'line_of_sight'
 finish_goal_when_lost: true  # marker lost while driving: finish that goal, then search
