@@ -15,20 +15,10 @@ from leader_follower.follower_types import NAV_ACTIVE, FollowerParams, Inputs
 from leader_follower.goal_geometry import Pose2D, leader_from_marker
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout
+from leader_follower.machine_info import cpu_model
 from leader_follower.transforms import compose, quaternion_from_yaw
 
 CALLS = 20000
-
-
-def cpu_name():
-    try:
-        with open('/proc/cpuinfo') as stream:
-            for line in stream:
-                if line.startswith('model name'):
-                    return line.split(':', 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or 'unknown CPU'
 
 
 def main():
@@ -50,7 +40,7 @@ def main():
         translation, rotation = plates[next(ticks) % len(plates)]
         leader_from_marker(translation, rotation, layout, previous_yaw=0.3)
 
-    print('bench_mission: %s, %d cores, Python %s' % (cpu_name(), os.cpu_count(),
+    print('bench_mission: %s, %d cores, Python %s' % (cpu_model(), os.cpu_count(),
                                                       platform.python_version()))
     print('command: %s %s' % (sys.executable, ' '.join(sys.argv)))
     for name, function in (('FollowerMachine.step (detect_follow)', follow_tick),

@@ -23,6 +23,7 @@ import time
 import numpy as np
 
 from leader_follower import _vision
+from leader_follower.machine_info import cpu_model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -44,17 +45,6 @@ def scenes(count, start, gap):
         follower = planar(fx, fy, a)
         leader = planar(fx + gap * math.cos(a), fy + gap * math.sin(a), a + 0.2 * math.sin(i))
         yield [('follower', follower), ('leader', leader)], follower @ mount
-
-
-def cpu_model():
-    try:
-        with open('/proc/cpuinfo') as info:
-            for line in info:
-                if line.startswith('model name'):
-                    return line.split(':', 1)[1].strip()
-    except OSError:
-        pass
-    return platform.machine()
 
 
 def percentile(values, q):

@@ -18,22 +18,12 @@ import time
 import numpy as np
 
 from leader_follower import _core, _world
+from leader_follower.machine_info import cpu_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MAP = os.path.join(REPO, 'maps', 'small_house.yaml')
 CLEARANCE = 0.45  # m of free space around each start (footprint radius ~0.25 m)
 SPACING = 0.9     # m between starts
-
-
-def cpu_model():
-    try:
-        with open('/proc/cpuinfo') as info:
-            for line in info:
-                if line.startswith('model name'):
-                    return line.split(':', 1)[1].strip()
-    except OSError:
-        pass
-    return platform.machine()
 
 
 def free_starts(count):
