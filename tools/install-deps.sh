@@ -25,9 +25,16 @@ fi
 
 echo "[deps] installing ${#missing[@]} Debian packages: ${missing[*]}"
 "${as_root[@]}" apt-get update -qq
+# One apt-cache call for all of them; its whole output is read (grep -q would close the
+# pipe early, and under pipefail apt-cache's SIGPIPE would count as "not available").
+policy="$(apt-cache policy "${missing[@]}" 2>/dev/null || true)"
+mapfile -t available < <(awk '/^[^ ]/ { pkg = $1; sub(/:$/, "", pkg) }
+  /^  Candidate: / && $2 != "(none)" { print pkg }' <<<"$policy")
 unavailable=()
 for pkg in "${missing[@]}"; do
-  apt-cache policy "$pkg" 2>/dev/null | grep -q 'Candidate: [0-9]' || unavailable+=("$pkg")
+  found=false
+  for have in "${available[@]}"; do [[ "$have" == "$pkg" ]] && { found=true; break; }; done
+  $found || unavailable+=("$pkg")
 done
 if [[ ${#unavailable[@]} -gt 0 ]]; then
   echo "[deps] ERROR: not available from this machine's apt sources: ${unavailable[*]}" >&2
