@@ -32,12 +32,31 @@ sample_period: 0.1
 # Default 0.5.
 contact_merge: 0.5
 
-# The run ends with outcome time_limit (exit status 1) after this long, s. Default 900.
+# Outcomes and exit statuses: succeeded 0, failed 1, time_limit 2, interrupted 3, error 4.
+# The run ends with outcome time_limit after this long, s. Default 900.
 time_limit: 900.0
 
-# The run ends with outcome completed (exit status 0) once the mission has ended and the
-# follower has been in mode "stopped" for this long, s. Default 1.0.
+# The mission is over once the leader's tour has ended and the follower has been in mode
+# "stopped" for this long, s. Default 1.0. It is then judged: succeeded when every room
+# was reached, the final distance is at most final_distance_limit and there was no
+# collision; failed otherwise, metrics.json and the summary naming each failed criterion.
 settle_time: 1.0
+
+# Largest follower-leader distance at the end of a successful mission, m. Default 1.0.
+final_distance_limit: 1.0
+
+# Nodes that must stay up during the run; one that dies (down for more than
+# respawn_grace wall seconds), or is not up within startup_timeout wall seconds of the
+# evaluator's start, ends the run with outcome error naming it. A node respawned by
+# roslaunch within respawn_grace counts as restarted, not dead. The follower may exit once
+# it is in mode "stopped". Default: none (mission.launch lists the mission's nodes).
+watch_nodes: []
+startup_timeout: 60.0
+respawn_grace: 5.0
+
+# Sim time that does not advance for this many wall seconds (the simulator is paused,
+# stalled or dead) ends the run with outcome error. Default 30.
+stall_timeout: 30.0
 
 # Folder for metrics.json and summary.txt (created if missing; relative to the node's
 # working directory, which roslaunch sets to ROS_HOME). Default ".".

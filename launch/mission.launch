@@ -1,11 +1,16 @@
 <launch>
   <!-- The whole mission, headless: simulator and map, the follower's camera and ArUco
        detector, both navigation servers, the marker spawner, the leader's tour, the
-       fiducial broadcaster, the follower and the evaluator. The launch ends when the
-       evaluator does: the mission ended and the follower stopped (outcome "completed"),
-       or the time limit ran out ("time_limit"); output_dir/metrics.json says which. -->
+       fiducial broadcaster, the follower and the evaluator. The evaluator is the only
+       required node: the launch ends when it does, with outcome succeeded, failed,
+       time_limit, interrupted or error in output_dir/metrics.json (a node that dies ends
+       the run with outcome error naming it).
+       world: a world under config/worlds/ (without .yaml) or the path of a world file; the
+       world file names the map. waypoints: needed when world is a path. -->
   <arg name="world" default="small_house"/>
-  <arg name="waypoints" default="$(find leader_follower)/config/waypoints/$(arg world).yaml"/>
+  <arg name="world_is_path" value="$(eval world.endswith('.yaml'))"/>
+  <arg name="waypoints" default="$(eval '' if world_is_path else find('leader_follower') + '/config/waypoints/' + world + '.yaml')"/>
+  <arg name="map" default=""/>  <!-- a map_server YAML for navigation instead of the world's -->
   <arg name="real_time_factor" default="5.0"/>  <!-- 1 = real time, 0 = as fast as possible -->
   <arg name="seed" default="0"/>
   <arg name="record" default="true"/>
@@ -23,12 +28,15 @@
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find leader_follower)/launch/world.launch">
+    <arg name="required" value="false"/>
     <arg name="world" value="$(arg world)"/>
+    <arg name="map" value="$(arg map)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
 
   <include file="$(find leader_follower)/launch/vision.launch">
+    <arg name="required" value="false"/>
     <arg name="robot" value="follower"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="width" value="$(arg camera_width)"/>
@@ -37,9 +45,11 @@
   </include>
 
   <include file="$(find leader_follower)/launch/navigation.launch">
+    <arg name="required" value="false"/>
     <arg name="robot" value="leader"/>
   </include>
   <include file="$(find leader_follower)/launch/navigation.launch">
+    <arg name="required" value="false"/>
     <arg name="robot" value="follower"/>
   </include>
 
@@ -55,6 +65,9 @@
   <node pkg="leader_follower" type="evaluator" name="evaluator" output="screen"
         required="true">
     <rosparam command="load" file="$(find leader_follower)/config/evaluator.yaml"/>
+    <rosparam param="watch_nodes">[/world_simulator, /map_server, /leader/move_base,
+      /follower/move_base, /follower/vision_manager, /follower/camera, /follower/aruco_detect,
+      /leader, /follower, /fiducial_broadcaster]</rosparam>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>

@@ -4,6 +4,9 @@
        Parameters: config/navigation.yaml, then robot_params (for leader and follower by
        default config/navigation_<robot>.yaml; other robots use the common file alone).
        nodelet: load the nodelet into manager (a nodelet manager's name) instead of the node. -->
+  <!-- false: a node that dies does not end the launch (mission.launch: the evaluator
+       watches the nodes and ends the run with outcome error naming the one that died) -->
+  <arg name="required" default="true"/>
   <arg name="robot"/>
   <arg name="nodelet" default="false"/>
   <arg name="manager" default="nav_manager"/>
@@ -12,15 +15,15 @@
 
   <group ns="$(arg robot)">
     <node unless="$(arg nodelet)" pkg="leader_follower" type="move_base" name="move_base"
-          output="screen" required="true">
+          output="screen" required="$(arg required)">
       <rosparam command="load" file="$(find leader_follower)/config/navigation.yaml"/>
       <rosparam if="$(arg has_robot_params)" command="load" file="$(arg robot_params)"/>
       <param name="robot_base_frame" value="$(arg robot)_tf/base_footprint"/>
     </node>
     <group if="$(arg nodelet)">
       <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
-            required="true"/>
-      <node pkg="nodelet" type="nodelet" name="move_base" output="screen" required="true"
+            required="$(arg required)"/>
+      <node pkg="nodelet" type="nodelet" name="move_base" output="screen" required="$(arg required)"
             args="load leader_follower/MoveBaseNodelet $(arg manager)">
         <rosparam command="load" file="$(find leader_follower)/config/navigation.yaml"/>
         <rosparam if="$(arg has_robot_params)" command="load" file="$(arg robot_params)"/>

@@ -2,6 +2,9 @@
   <!-- The follower's camera and ArUco detector in one nodelet manager, so the rendered image
        reaches the detector as a shared pointer, without a copy or serialisation.
        world: a world file name under config/worlds/ (without .yaml) or a path to one. -->
+  <!-- false: a node that dies does not end the launch (mission.launch: the evaluator
+       watches the nodes and ends the run with outcome error naming the one that died) -->
+  <arg name="required" default="true"/>
   <arg name="robot" default="follower"/>
   <arg name="world" default="small_house"/>
   <arg name="world_file" default="$(eval world if world.endswith('.yaml') else find('leader_follower') + '/config/worlds/' + world + '.yaml')"/>
@@ -15,8 +18,8 @@
   <param name="/use_sim_time" value="true"/>
   <group ns="$(arg robot)">
     <node pkg="nodelet" type="nodelet" name="vision_manager" args="manager" output="screen"
-          required="true"/>
-    <node pkg="nodelet" type="nodelet" name="camera" output="screen" required="true"
+          required="$(arg required)"/>
+    <node pkg="nodelet" type="nodelet" name="camera" output="screen" required="$(arg required)"
           args="load leader_follower/Camera vision_manager">
       <rosparam command="load" file="$(find leader_follower)/config/camera.yaml"/>
       <param name="world_file" value="$(arg world_file)"/>
@@ -25,7 +28,7 @@
       <param name="height" value="$(arg height)"/>
       <param name="rate" value="$(arg rate)"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="aruco_detect" output="screen" required="true"
+    <node pkg="nodelet" type="nodelet" name="aruco_detect" output="screen" required="$(arg required)"
           args="load leader_follower/ArucoDetect vision_manager">
       <rosparam command="load" file="$(find leader_follower)/config/aruco_detect.yaml"/>
       <param name="dictionary" value="$(arg dictionary)"/>

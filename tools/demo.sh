@@ -2,6 +2,7 @@
 # make demo: the whole mission on the small house, headless, recorded to a bag, then the
 # pictures and the video made from the bag. LF_DEMO_ARGS adds mission.launch arguments
 # (e.g. LF_DEMO_ARGS="real_time_factor:=10 seed:=3"); LF_DEMO_OUT sets the output folder.
+# Exits 0 only when the mission's outcome is "succeeded".
 set -uo pipefail
 export PATH="/usr/bin:$PATH"
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -26,21 +27,25 @@ if [[ ! -f "$out/metrics.json" ]]; then
   echo "[demo] FAILED: the mission wrote no metrics.json; see $out/roslaunch.log"
   exit 1
 fi
-cat "$out/summary.txt"
+[[ -f "$out/summary.txt" ]] && cat "$out/summary.txt"
+outcome="$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["outcome"])' \
+  "$out/metrics.json")"
 
-echo "[demo] exporting pictures and video from the bag"
-if ! /usr/bin/python3 "$repo/python/scripts/export_bag" "$out/mission.bag" --out "$out" \
-    >"$out/export.log" 2>&1; then
-  echo "[demo] FAILED: export from the bag; see $out/export.log"
-  exit 1
+if [[ -f "$out/mission.bag" ]]; then
+  echo "[demo] exporting pictures and video from the bag"
+  if ! /usr/bin/python3 "$repo/python/scripts/export_bag" "$out/mission.bag" --out "$out" \
+      >"$out/export.log" 2>&1; then
+    echo "[demo] FAILED: export from the bag; see $out/export.log"
+    exit 1
+  fi
 fi
 echo "[demo] outputs in $out:"
 (cd "$out" && ls -1 metrics.json summary.txt mission.bag ./*.png ./*.mp4 ./*.gif 2>/dev/null |
   sed 's/^/  /')
-echo "[demo] to replay in rviz on a machine with a display:"
-echo "  roscore & rosparam set use_sim_time true"
-echo "  rviz -d $repo/config/mission.rviz & rosbag play --clock $out/mission.bag"
-outcome="$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["outcome"])' \
-  "$out/metrics.json")"
+if [[ -f "$out/mission.bag" ]]; then
+  echo "[demo] to replay in rviz on a machine with a display:"
+  echo "  roscore & rosparam set use_sim_time true"
+  echo "  rviz -d $repo/config/mission.rviz & rosbag play --clock $out/mission.bag"
+fi
 echo "[demo] outcome: $outcome"
-[[ "$outcome" == completed ]]
+[[ "$outcome" == succeeded ]]

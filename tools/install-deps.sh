@@ -1,8 +1,10 @@
 #!/bin/bash
-# Installs the Debian packages in tools/debian-packages.txt that are not installed yet.
+# Installs the Debian packages in tools/debian-packages.txt that are not installed yet
+# (LF_DEBIAN_PACKAGES names another list, one package a line).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-mapfile -t wanted < <(grep -v -e '^#' -e '^$' "$here/debian-packages.txt")
+list="${LF_DEBIAN_PACKAGES:-$here/debian-packages.txt}"
+mapfile -t wanted < <(grep -v -e '^#' -e '^$' "$list")
 
 missing=()
 for pkg in "${wanted[@]}"; do

@@ -40,7 +40,7 @@ target_link_libraries(map_builder leader_follower_world)
 
 add_executable(map_server ros/map_server_node.cpp)
 lf_add_ros_target(map_server)
-target_link_libraries(map_server leader_follower_core)
+target_link_libraries(map_server leader_follower_world)
 
 install(TARGETS leader_follower_world leader_follower_world_ros leader_follower_world_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

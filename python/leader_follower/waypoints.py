@@ -129,6 +129,9 @@ def parse_waypoints(text, path='<string>', warn=None):
 
 def load_waypoints(path, warn=None, allow_empty=False):
     """The rooms of a waypoint file, in file order."""
+    if not path:
+        raise WaypointError('no waypoint file given (mission.launch needs waypoints:=FILE '
+                            'when world is the path of a world file)')
     try:
         with open(path, encoding='utf-8') as stream:
             text = stream.read()

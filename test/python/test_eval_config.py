@@ -5,7 +5,7 @@ import pytest
 
 from leader_follower.evaluation import synthetic
 from leader_follower.evaluation.config import ConfigError, EvaluatorConfig, load_config
-from leader_follower.evaluation.end_condition import COMPLETED, TIME_LIMIT, EndCondition
+from leader_follower.evaluation.end_condition import MISSION_OVER, TIME_LIMIT, EndCondition
 from leader_follower.evaluation.metrics import compute_metrics
 from leader_follower.evaluation.runlog import RunLog
 from leader_follower.evaluation.summary import format_table, summary_rows, write_json
@@ -38,14 +38,14 @@ def test_bad_values_name_source_key_and_value(key, value, text):
         load_config({key: value}, 'f.yaml')
 
 
-def test_end_condition_completed_after_settle_and_time_limit():
+def test_end_condition_mission_over_after_settle_and_time_limit():
     end = EndCondition(time_limit=100.0, settle_time=1.0)
     assert end.check(10.0, False, 'stopped') is None
     assert end.check(20.0, True, 'detect_follow') is None
     assert end.check(21.0, True, 'stopped') is None
     assert end.check(21.5, True, 'detect_follow') is None
     assert end.check(22.0, True, 'stopped') is None
-    assert end.check(23.0, True, 'stopped') == COMPLETED
+    assert end.check(23.0, True, 'stopped') == MISSION_OVER
     limited = EndCondition(time_limit=5.0, settle_time=0.0)
     assert limited.check(2.0, False, None) is None
     assert limited.check(6.9, False, 'explore') is None
@@ -54,7 +54,7 @@ def test_end_condition_completed_after_settle_and_time_limit():
 
 def test_summary_table_and_atomic_json(tmp_path):
     log = synthetic.fill_log(RunLog(), synthetic.events())
-    metrics = {'outcome': 'completed', **compute_metrics(log, EvaluatorConfig(), 40.0, 7.5)}
+    metrics = {'outcome': 'failed', **compute_metrics(log, EvaluatorConfig(), 40.0, 7.5)}
     table = format_table(summary_rows(metrics))
     assert '| rooms reached' in table and '2 / 2' in table
     assert 'collisions robot-robot / wall' in table and '0 / 1' in table

@@ -7,7 +7,7 @@ from leader_follower.evaluation import trials_runner
 from leader_follower.evaluation.trials import aggregate, flatten, format_aggregate
 
 
-def _run(rooms, rtf, outcome='completed', loss=None):
+def _run(rooms, rtf, outcome='succeeded', loss=None):
     return {'outcome': outcome, 'exit_status': 0, 'real_time_factor': rtf,
             'rooms': {'reached': rooms, 'all_reached': rooms == 3, 'names_reached': ['a']},
             'distance': {'p95': 1.2, 'band': [0.5, 1.5]},
@@ -23,13 +23,13 @@ def test_flatten_keeps_numbers_and_drops_lists_and_parameters():
 
 def test_aggregate_mean_min_max_and_missing_runs():
     outcomes, table = aggregate([_run(3, 8.0, loss=1.0), _run(2, 6.0, 'time_limit'), None])
-    assert outcomes == {'completed': 1, 'time_limit': 1, 'failed': 1}
+    assert outcomes == {'succeeded': 1, 'time_limit': 1, 'error': 1}
     assert table['rooms.reached'] == (2.5, 2.0, 3.0, 2)
     assert table['rooms.all_reached'] == (0.5, 0.0, 1.0, 2)
     assert table['real_time_factor'] == (7.0, 6.0, 8.0, 2)
     assert table['tracking.longest_loss'] == (1.0, 1.0, 1.0, 1)
     text = format_aggregate(outcomes, table, 3)
-    assert text.splitlines()[-1] == '3 runs: 1 completed, 1 failed, 1 time_limit'
+    assert text.splitlines()[-1] == '3 runs: 1 error, 1 succeeded, 1 time_limit'
 
 
 def test_launch_arguments_mix_with_options_and_the_last_value_wins():
@@ -55,9 +55,9 @@ def test_two_parallel_runs_on_their_own_masters(tmp_path, capsys):
     status = trials_runner.main(['--runs', '2', '--parallel', '2', '--out', str(out),
                                  '--timeout', '90', '--base-port', '11731', *LAUNCH])
     printed = capsys.readouterr().out
-    assert status == 0, printed
+    assert status == 1, printed  # the scripted run has a wall collision: failed, not succeeded
     summary = json.loads((out / 'trials.json').read_text())
-    assert summary['outcomes'] == {'completed': 2}
+    assert summary['outcomes'] == {'failed': 2}
     ports = sorted(r['port'] for r in summary['runs'])
     assert ports[0] >= 11731 and ports[0] < ports[1]  # busy ports are skipped
     rooms = summary['aggregate']['rooms.reached']
@@ -75,7 +75,7 @@ def test_time_limit_run_is_reported_and_fails_the_trials(tmp_path, capsys):
                                  '--base-port', '11741', *LAUNCH, 'time_limit:=5'])
     assert status == 1
     metrics = json.loads((out / 'run_0' / 'metrics.json').read_text())
-    assert metrics['outcome'] == 'time_limit' and metrics['exit_status'] == 1
+    assert metrics['outcome'] == 'time_limit' and metrics['exit_status'] == 2
     assert metrics['sim_time']['end'] == pytest.approx(5.0, abs=0.5)
     assert '1 runs: 1 time_limit' in capsys.readouterr().out
 
@@ -97,8 +97,10 @@ def test_bad_evaluator_parameter_ends_the_launch_with_its_reason(tmp_path, capsy
     status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '60',
                                  '--base-port', '11761', *LAUNCH, 'time_limit:=-1'])
     assert status == 1
-    assert not (out / 'run_0' / 'metrics.json').exists()
+    metrics = json.loads((out / 'run_0' / 'metrics.json').read_text())
+    assert metrics['outcome'] == 'error' and metrics['exit_status'] == 4
+    assert metrics['errors'] == ['/evaluator: time_limit = -1: expected a number > 0']
     log = (out / 'run_0' / 'launch.log').read_text()
     assert '/evaluator: time_limit = -1: expected a number > 0' in log
-    assert 'exit code 2' in log
-    assert '1 runs: 1 failed' in capsys.readouterr().out
+    assert 'exit code 4' in log
+    assert '1 runs: 1 error' in capsys.readouterr().out

@@ -22,9 +22,13 @@ class TestEvaluatorOnStandIn(unittest.TestCase):
                                                         timeout=timeout).data)
         cls.markers = rospy.wait_for_message('/evaluation/markers', MarkerArray, timeout=5.0)
 
-    def test_outcome_and_file(self):
-        self.assertEqual(self.summary['outcome'], 'completed')
-        self.assertEqual(self.summary['exit_status'], 0)
+    def test_outcome_names_the_failed_criterion_and_file(self):
+        # Every room reached and the follower close, but the scripted run hits a wall.
+        self.assertEqual(self.summary['outcome'], 'failed')
+        self.assertEqual(self.summary['exit_status'], 1)
+        failed = [f['criterion'] for f in self.summary['failed_criteria']]
+        self.assertEqual(failed, ['collisions'])
+        self.assertEqual(self.summary['errors'], [])
         path = self.summary['files']['metrics']
         with open(path) as stream:
             on_disk = json.load(stream)
@@ -43,7 +47,7 @@ class TestEvaluatorOnStandIn(unittest.TestCase):
         self.assertEqual(m['collisions']['robot_wall'], EXPECTED['collisions_wall'])
         self.assertEqual(m['collisions']['robot_robot'], EXPECTED['collisions_robot'])
         self.assertAlmostEqual(m['mode_time']['explore'], 1.0, delta=0.1)
-        # Completed 1 s (settle_time) after the follower stopped at 33 s.
+        # Over 1 s (settle_time) after the follower stopped at 33 s.
         self.assertAlmostEqual(m['sim_time']['end'], 34.0, delta=0.3)
         self.assertGreater(m['real_time_factor'], 1.0)
 

@@ -12,6 +12,7 @@
   <node pkg="leader_follower" type="evaluator" name="evaluator" output="screen"
         required="true">
     <rosparam file="$(find leader_follower)/config/evaluator.yaml"/>
+    <rosparam param="watch_nodes">[/standin_stack]</rosparam>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
   </node>

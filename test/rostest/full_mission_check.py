@@ -63,8 +63,8 @@ class TestFullMission(unittest.TestCase):
         cls.summary = json.loads(summary.data)
         cls.nodes_at_end = set(rosnode.get_node_names())
 
-    def test_mission_completed(self):
-        self.assertEqual(self.summary['outcome'], 'completed', self.summary)
+    def test_mission_succeeded(self):
+        self.assertEqual(self.summary['outcome'], 'succeeded', self.summary)
         rooms = self.summary['rooms']
         self.assertTrue(rooms['all_reached'], rooms)
 

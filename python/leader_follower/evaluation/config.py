@@ -23,9 +23,15 @@ class EvaluatorConfig:
     output_dir: str = '.'
     exit_when_done: bool = True
     publish_markers: bool = True
+    final_distance_limit: float = 1.0
+    watch_nodes: tuple = ()
+    startup_timeout: float = 60.0
+    respawn_grace: float = 5.0
+    stall_timeout: float = 30.0
 
 
-_POSITIVE = ('loss_timeout', 'room_tolerance', 'sample_period', 'time_limit')
+_POSITIVE = ('loss_timeout', 'room_tolerance', 'sample_period', 'time_limit',
+             'final_distance_limit', 'startup_timeout', 'respawn_grace', 'stall_timeout')
 _NON_NEGATIVE = ('moving_speed', 'contact_merge', 'settle_time')
 
 
@@ -48,6 +54,12 @@ def _check(source, key, value, default):
         if not isinstance(value, str) or (key != 'output_dir' and not value):
             raise ConfigError(f'{source}: {key} = {value!r}: expected a non-empty string')
         return value
+    if key == 'watch_nodes':
+        if not isinstance(value, (list, tuple)) or not all(
+                isinstance(name, str) and name.startswith('/') for name in value):
+            raise ConfigError(f'{source}: {key} = {value!r}: expected a list of node names '
+                              "starting with '/'")
+        return tuple(value)
     if isinstance(default, tuple):
         if not isinstance(value, (list, tuple)) or len(value) != 2:
             raise ConfigError(f'{source}: {key} = {value!r}: expected [low, high] in m')

@@ -1,12 +1,15 @@
-"""The evaluator node: records ground truth, decides when the run is over, writes
-metrics.json and summary.txt, prints the summary table and exits with a status that
-says why it ended (end_condition.EXIT_STATUS)."""
+"""The evaluator node: records ground truth, decides when the run is over, judges it,
+writes metrics.json and summary.txt, prints the summary table and exits with a status
+that says how it ended (end_condition.EXIT_STATUS). Two wall-clock watchdogs run beside
+the sim-time tick: one ends the run with outcome error when a watched node dies or never
+starts, the other when sim time stops advancing."""
 import json
 import math
 import os
 import threading
 import time
 
+import rosgraph
 import rospy
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
@@ -15,6 +18,9 @@ from visualization_msgs.msg import MarkerArray
 from leader_follower.evaluation import end_condition
 from leader_follower.evaluation.config import ConfigError, load_config
 from leader_follower.evaluation.metrics import compute_metrics
+from leader_follower.evaluation.node_probe import probe_node
+from leader_follower.evaluation.node_watch import NodeWatch
+from leader_follower.evaluation.outcome import judge
 from leader_follower.evaluation.runlog import RunLog
 from leader_follower.evaluation.summary import format_table, summary_rows, write_atomic, \
     write_json
@@ -22,6 +28,7 @@ from leader_follower.msg import ContactEvent, FiducialTransformArray, FollowerMo
     MissionState
 
 TICK = 0.1  # s of sim time between two checks of the end condition
+WATCH_PERIOD = 1.0  # s of wall time between two rounds of the watchdogs
 
 
 def _yaw(q):
@@ -33,6 +40,7 @@ class EvaluatorNode:
         self.config = config
         self.log = RunLog()
         self.lock = threading.Lock()
+        self._finish_lock = threading.Lock()
         self.end = end_condition.EndCondition(config.time_limit, config.settle_time)
         self.exit_status = None
         self._first_tick = None
@@ -55,6 +63,36 @@ class EvaluatorNode:
                              self._on_fiducials, queue_size=50),
         ]
         self.timer = rospy.Timer(rospy.Duration(TICK), self._on_tick)
+        self.nodes = NodeWatch(config.watch_nodes, config.startup_timeout,
+                               config.respawn_grace)
+        self._master = rosgraph.Master(rospy.get_name())
+        self._watchdog = threading.Thread(target=self._watch, name='evaluator_watchdog',
+                                          daemon=True)
+        self._watchdog.start()
+
+    def _watch(self):
+        """Wall-clock watchdogs: watched nodes alive, sim time advancing."""
+        last_sim, since = None, time.monotonic()
+        while self.exit_status is None and not rospy.is_shutdown():
+            time.sleep(WATCH_PERIOD)
+            now_wall, now_sim = time.monotonic(), rospy.get_time()
+            if now_sim != last_sim:
+                last_sim, since = now_sim, now_wall
+            elif now_wall - since > self.config.stall_timeout:
+                self.finish(end_condition.ERROR, now_sim, [
+                    f'sim time stopped at {now_sim:.1f} s for more than '
+                    f'{self.config.stall_timeout:g} s of wall time (simulator paused, '
+                    'stalled or dead)'])
+                return
+            with self.lock:
+                follower_stopped = self.log.current_mode() == 'stopped'
+            for name in self.config.watch_nodes:
+                state, address = probe_node(self._master, name)
+                may_exit = follower_stopped and name == '/' + self.config.follower
+                death = self.nodes.update(now_wall, name, state, address, may_exit)
+                if death is not None:
+                    self.finish(end_condition.ERROR, now_sim, [death])
+                    return
 
     @staticmethod
     def _stamp(header):
@@ -124,17 +162,31 @@ class EvaluatorNode:
         sim, wall = now - self._first_tick[0], time.monotonic() - self._first_tick[1]
         return sim / wall if wall > 0.0 and sim > 0.0 else None
 
-    def finish(self, outcome, now):
-        """Writes the outputs once; returns the exit status."""
-        if self.exit_status is not None:
-            return self.exit_status
+    def finish(self, outcome, now, errors=()):
+        """Judges the run, writes the outputs once; returns the exit status. `outcome` is
+        end_condition.MISSION_OVER (judged here), or a final outcome; `errors` say why a
+        run ends with outcome error."""
+        with self._finish_lock:
+            if self.exit_status is not None:
+                return self.exit_status
+            return self._finish(outcome, now, list(errors))
+
+    def _finish(self, outcome, now, errors):
         with self.lock:
             metrics = compute_metrics(self.log, self.config, now, self.real_time_factor(now))
+        failures = []
+        if outcome == end_condition.MISSION_OVER:
+            outcome, failures = judge(metrics, self.config.final_distance_limit)
         status = end_condition.EXIT_STATUS[outcome]
-        metrics = {'outcome': outcome, 'exit_status': status, **metrics,
+        metrics = {'outcome': outcome, 'exit_status': status,
+                   'failed_criteria': failures, 'errors': errors,
+                   'node_restarts': self.nodes.restarts(), **metrics,
                    'parameters': {**vars(self.config),
-                                  'target_band': list(self.config.target_band)}}
+                                  'target_band': list(self.config.target_band),
+                                  'watch_nodes': list(self.config.watch_nodes)}}
         table = format_table(summary_rows(metrics), f'leader_follower run: {outcome}')
+        for reason in [f['text'] for f in failures] + errors:
+            rospy.logerr(f'evaluator: {outcome}: {reason}')
         folder = os.path.abspath(os.path.expanduser(self.config.output_dir))
         metrics['files'] = {'metrics': os.path.join(folder, 'metrics.json'),
                             'summary': os.path.join(folder, 'summary.txt')}
@@ -143,7 +195,7 @@ class EvaluatorNode:
             write_atomic(os.path.join(folder, 'summary.txt'), table + '\n')
         except OSError as error:
             rospy.logerr(f'evaluator: cannot write the metrics to {folder}: {error}')
-            status = end_condition.EXIT_STATUS['write_error']
+            status = end_condition.EXIT_STATUS[end_condition.ERROR]
         print(table, flush=True)
         print(f'[evaluator] {outcome}: metrics in {os.path.join(folder, "metrics.json")}',
               flush=True)
@@ -161,7 +213,8 @@ def main(argv=None):
         config = load_config(rospy.get_param('~', {}), source=rospy.get_name())
     except ConfigError as error:
         rospy.logfatal(str(error))
-        return end_condition.EXIT_STATUS['config_error']
+        _write_config_error(rospy.get_param('~output_dir', '.'), str(error))
+        return end_condition.EXIT_STATUS[end_condition.ERROR]
     node = EvaluatorNode(config)
     rospy.spin()
     if node.exit_status is None:
@@ -170,3 +223,16 @@ def main(argv=None):
             last = node.log.last_time()
         return node.finish(end_condition.INTERRUPTED, last if last is not None else 0.0)
     return node.exit_status
+
+
+def _write_config_error(output_dir, error):
+    """metrics.json of a run that could not start, when output_dir is usable."""
+    if not isinstance(output_dir, str):
+        return
+    path = os.path.join(os.path.abspath(os.path.expanduser(output_dir)), 'metrics.json')
+    try:
+        write_json(path, {'outcome': end_condition.ERROR,
+                          'exit_status': end_condition.EXIT_STATUS[end_condition.ERROR],
+                          'errors': [error]})
+    except OSError as write_error:
+        rospy.logerr(f'evaluator: cannot write {path}: {write_error}')

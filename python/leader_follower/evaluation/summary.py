@@ -56,6 +56,10 @@ def summary_rows(metrics):
     for mode, seconds in metrics['mode_time'].items():
         if seconds > 0.0 or mode != 'unknown':
             rows.append((f'time {mode}', _fmt(seconds, ' s', 1)))
+    for name, count in metrics.get('node_restarts', {}).items():
+        rows.append((f'restarts of {name}', count))
+    rows += [('failed', failure['text']) for failure in metrics.get('failed_criteria', [])]
+    rows += [('error', error) for error in metrics.get('errors', [])]
     return rows
 
 

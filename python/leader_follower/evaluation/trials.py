@@ -26,7 +26,7 @@ def flatten(metrics, prefix=''):
 def aggregate(runs):
     """runs: metrics dicts (None for a run without metrics). Returns
     (outcome counts, {metric: (mean, min, max, count)}) over the runs that have the metric."""
-    outcomes = collections.Counter((run or {}).get('outcome', 'failed') for run in runs)
+    outcomes = collections.Counter((run or {}).get('outcome', 'error') for run in runs)
     values = collections.defaultdict(list)
     for run in runs:
         for name, value in flatten(run or {}).items():

@@ -8,7 +8,7 @@ Run i starts `roslaunch -p PORT+i PKG FILE seed:=S+i output_dir:=DIR/run_i name:
 (PKG FILE: leader_follower mission.launch by default; a FILE with a / is a path)
 with ROS_MASTER_URI=http://127.0.0.1:PORT+i and ROS_HOME=DIR/run_i/ros_home, and is read
 back from DIR/run_i/metrics.json (the evaluator's). Writes DIR/trials.json and
-DIR/trials.txt. Exit status 0 when every run completed, 1 otherwise, 2 on bad arguments.
+DIR/trials.txt. Exit status 0 when every run succeeded, 1 otherwise, 2 on bad arguments.
 """
 import argparse
 import concurrent.futures
@@ -111,7 +111,7 @@ def run_one(index, port, args):
             metrics = json.load(stream)
     result = {'run': index, 'seed': args.seed + index, 'port': port, 'folder': folder,
               'wall_time_total': wall, 'launch_exit': process.returncode,
-              'timed_out': timed_out, 'outcome': (metrics or {}).get('outcome', 'failed')}
+              'timed_out': timed_out, 'outcome': (metrics or {}).get('outcome', 'error')}
     return result, metrics
 
 
@@ -170,4 +170,4 @@ def main(argv=None):
                               for name, row in table.items()}})
     write_atomic(os.path.join(args.out, 'trials.txt'), text + '\n')
     print(text, flush=True)
-    return 0 if outcomes.get('completed', 0) == args.runs else 1
+    return 0 if outcomes.get('succeeded', 0) == args.runs else 1

@@ -58,8 +58,12 @@ class FiducialBroadcasterNode:
             tr.x, tr.y, tr.z = f.translation
             rot.x, rot.y, rot.z, rot.w = f.rotation
             out.append(t)
-        if out:
-            self.broadcaster.sendTransform(out)
+        if out and not rospy.is_shutdown():
+            try:
+                self.broadcaster.sendTransform(out)
+            except rospy.ROSException:  # the node shut down while this message was handled
+                if not rospy.is_shutdown():
+                    raise
 
     def report(self, _event):
         try:

@@ -1,0 +1,49 @@
+#!/usr/bin/python3
+"""rostest node: the run ends with the expected outcome and names its reason. Optionally
+kills a node with SIGKILL at a sim time first (a crash, not a clean shutdown)."""
+import json
+import os
+import signal
+import unittest
+import xmlrpc.client
+
+import rosgraph
+import rospy
+import rostest
+from std_msgs.msg import String
+
+
+def kill_node(name):
+    address = rosgraph.Master('/outcome_check').lookupNode(name)
+    _, _, pid = xmlrpc.client.ServerProxy(address).getPid('/outcome_check')
+    os.kill(pid, signal.SIGKILL)
+    rospy.loginfo('outcome_check: killed %s (pid %d)', name, pid)
+
+
+class TestOutcome(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('outcome_check')
+        victim, kill_at = rospy.get_param('~kill_node', ''), rospy.get_param('~kill_at', 0.0)
+        if victim:
+            while rospy.get_time() < kill_at and not rospy.is_shutdown():
+                rospy.sleep(0.1)
+            kill_node(victim)
+        summary = rospy.wait_for_message('/evaluation/summary', String,
+                                         timeout=rospy.get_param('~timeout', 300.0))
+        cls.summary = json.loads(summary.data)
+
+    def test_outcome_and_reason(self):
+        self.assertEqual(self.summary['outcome'], rospy.get_param('~outcome'), self.summary)
+        reasons = [f['text'] for f in self.summary['failed_criteria']] + self.summary['errors']
+        self.assertIn(rospy.get_param('~reason'), reasons)
+
+    def test_metrics_on_disk_match(self):
+        with open(self.summary['files']['metrics']) as stream:
+            on_disk = json.load(stream)
+        self.assertEqual(on_disk['outcome'], self.summary['outcome'])
+        self.assertEqual(on_disk['exit_status'], self.summary['exit_status'])
+
+
+if __name__ == '__main__':
+    rostest.rosrun('leader_follower', 'outcome_check', TestOutcome)
