@@ -42,6 +42,9 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         seen = set()
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=deep)
+            if not isinstance(key, (str, int, float, bool)) and key is not None:
+                raise WaypointError('line %d: a key must be a room or field name, got a %s'
+                                    % (key_node.start_mark.line + 1, type(key).__name__))
             if key in seen:
                 raise WaypointError('line %d: room or key %r appears twice'
                                     % (key_node.start_mark.line + 1, key))

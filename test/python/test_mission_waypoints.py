@@ -60,6 +60,12 @@ def test_course_format_rooms_in_file_order_and_normalised_with_warning():
     ('a:\n  position: {x: 0, y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n'
      'a:\n  position: {x: 1, y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n',
      r"w.yaml: line 4: room or key 'a' appears twice"),
+    ('? [a, b]\n: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}\n',
+     r'w.yaml: line 1: a key must be a room or field name, got a list'),
+    ('kitchen:\n  ? {x: 1}\n  : 2\n',
+     r'w.yaml: line 2: a key must be a room or field name, got a dict'),
+    ('kitchen:\n  position: {x: 1e400, y: 0, z: 0}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n',
+     r"w.yaml: room kitchen: position.x = '1e400' is not a number"),
 ])
 def test_each_bad_input_names_file_room_and_field(text, message):
     with pytest.raises(WaypointError, match=message):
@@ -73,6 +79,8 @@ def test_missing_and_empty_files(tmp_path):
     empty.write_text('')
     with pytest.raises(WaypointError, match='empty.yaml: the waypoint file names no room'):
         load_waypoints(str(empty))
+    with pytest.raises(WaypointError, match='no waypoint file given'):
+        load_waypoints('')
 
 
 @pytest.mark.parametrize('name', ['', '1room', 'living room', 'kitchen/2', 'end', None, 'a.b'])
