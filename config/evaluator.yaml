@@ -52,7 +52,7 @@ final_distance_limit: 1.0
 # it is in mode "stopped". Default: none (mission.launch lists the mission's nodes).
 watch_nodes: []
 startup_timeout: 60.0
-respawn_grace: 5.0
+respawn_grace: 15.0
 
 # Sim time that does not advance for this many wall seconds (the simulator is paused,
 # stalled or dead) ends the run with outcome error. Default 30.

@@ -5,6 +5,9 @@
   <arg name="spawn_marker" default="true"/>
   <arg name="start_delay" default="2.0"/>
   <arg name="continue_after_abort" default="true"/>
+  <!-- A leader that dies is started again and resumes its tour at the room it was driving
+       to (its progress is kept in /leader/tour_progress; delete it to start over). -->
+  <arg name="respawn" default="true"/>
   <param name="/use_sim_time" value="true"/>
 
   <node if="$(arg spawn_marker)" pkg="leader_follower" type="spawn_marker_on_robot"
@@ -13,7 +16,8 @@
     <param name="robot" value="leader"/>
   </node>
 
-  <node pkg="leader_follower" type="leader" name="leader" output="screen">
+  <node pkg="leader_follower" type="leader" name="leader" output="screen"
+        respawn="$(arg respawn)" respawn_delay="1.0">
     <rosparam command="load" file="$(find leader_follower)/config/leader.yaml"/>
     <param name="waypoint_file" value="$(arg waypoint_file)"/>
     <param name="start_delay" value="$(arg start_delay)"/>

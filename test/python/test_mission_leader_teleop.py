@@ -1,7 +1,7 @@
 import pytest
 
 from leader_follower.freshness import detection_age, is_fresh
-from leader_follower.leader_tour import run_tour
+from leader_follower.leader_tour import TourProgress, run_tour
 from leader_follower.teleop_keys import TeleopKeys
 from leader_follower.waypoints import Room
 
@@ -60,6 +60,49 @@ def test_tour_honours_shutdown():
     rec = Recorder([(True, '')] * 3)
     run_tour(ROOMS, rec.navigate, rec.announce, rec.log, is_shutdown=lambda: True)
     assert rec.driven == [] and rec.logs[0][0] == 'warn'
+
+
+def test_progress_is_recorded_and_a_respawned_leader_resumes_without_starting_over():
+    stored = []
+    rec = Recorder([(True, ''), (False, 'no path')])
+    run_tour(ROOMS[:2], rec.navigate, rec.announce, rec.log, record=stored.append)
+    assert [p.index for p in stored] == [0, 1, 2]
+    assert stored[1].as_param() == {'rooms': ['livingroom', 'kitchen', 'bedroom'][:2],
+                                    'index': 1, 'reached': ['livingroom'], 'failed': []}
+    # Killed while driving to kitchen of the three-room tour: resume at kitchen.
+    param = {'rooms': ['livingroom', 'kitchen', 'bedroom'], 'index': 1,
+             'reached': ['livingroom'], 'failed': []}
+    resume = TourProgress.from_param(param, ROOMS)
+    rec = Recorder([(True, ''), (True, '')])
+    reached, failed = run_tour(ROOMS, rec.navigate, rec.announce, rec.log, resume=resume)
+    assert rec.driven == ['kitchen', 'bedroom']
+    assert (reached, failed) == (['livingroom', 'kitchen', 'bedroom'], [])
+    assert rec.logs[0] == ('info', 'resuming the tour at room 2 of 3 (1 reached, 0 not '
+                                   'reached before)')
+
+
+def test_a_tour_that_ended_is_not_driven_again():
+    ended = TourProgress.from_param({'rooms': [r.name for r in ROOMS], 'index': 3,
+                                     'reached': ['livingroom', 'bedroom'],
+                                     'failed': ['kitchen']}, ROOMS)
+    rec = Recorder([])
+    reached, failed = run_tour(ROOMS, rec.navigate, rec.announce, rec.log, resume=ended)
+    assert rec.driven == [] and rec.announced == [(None, 3, ['end', []])]
+    assert (reached, failed) == (['livingroom', 'bedroom'], ['kitchen'])
+
+
+@pytest.mark.parametrize('value, message', [
+    ({'rooms': ['a'], 'index': 0, 'reached': [], 'failed': []}, 'is for the rooms a, not'),
+    ({'rooms': ['livingroom', 'kitchen', 'bedroom'], 'index': 5, 'reached': [],
+      'failed': []}, 'index 5: expected 0..3'),
+    ({'rooms': ['livingroom', 'kitchen', 'bedroom'], 'index': 1, 'reached': [],
+      'failed': []}, 'do not match the rooms before index 1'),
+    ([1, 2], 'expected {rooms, index, reached, failed}'),
+])
+def test_progress_of_another_tour_or_malformed_is_refused(value, message):
+    with pytest.raises(ValueError, match=message):
+        TourProgress.from_param(value, ROOMS)
+    assert TourProgress.from_param(None, ROOMS) is None
 
 
 def test_freshness_on_image_stamp():

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest node: the run ends with the expected outcome and names its reason. Optionally
-kills a node with SIGKILL at a sim time first (a crash, not a clean shutdown)."""
+kills a node with SIGKILL first (a crash, not a clean shutdown), once the sim time is
+~kill_at or later and the node is up."""
 import json
 import os
 import signal
@@ -8,13 +9,14 @@ import unittest
 import xmlrpc.client
 
 import rosgraph
+import rosnode
 import rospy
 import rostest
 from std_msgs.msg import String
 
 
-def kill_node(name):
-    address = rosgraph.Master('/outcome_check').lookupNode(name)
+def kill_node(master, name):
+    address = master.lookupNode(name)
     _, _, pid = xmlrpc.client.ServerProxy(address).getPid('/outcome_check')
     os.kill(pid, signal.SIGKILL)
     rospy.loginfo('outcome_check: killed %s (pid %d)', name, pid)
@@ -26,9 +28,12 @@ class TestOutcome(unittest.TestCase):
         rospy.init_node('outcome_check')
         victim, kill_at = rospy.get_param('~kill_node', ''), rospy.get_param('~kill_at', 0.0)
         if victim:
-            while rospy.get_time() < kill_at and not rospy.is_shutdown():
+            master = rosgraph.Master('/outcome_check')
+            while not rospy.is_shutdown():
+                if rospy.get_time() >= kill_at and victim in rosnode.get_node_names():
+                    break
                 rospy.sleep(0.1)
-            kill_node(victim)
+            kill_node(master, victim)
         summary = rospy.wait_for_message('/evaluation/summary', String,
                                          timeout=rospy.get_param('~timeout', 300.0))
         cls.summary = json.loads(summary.data)
@@ -36,7 +41,14 @@ class TestOutcome(unittest.TestCase):
     def test_outcome_and_reason(self):
         self.assertEqual(self.summary['outcome'], rospy.get_param('~outcome'), self.summary)
         reasons = [f['text'] for f in self.summary['failed_criteria']] + self.summary['errors']
-        self.assertIn(rospy.get_param('~reason'), reasons)
+        if rospy.has_param('~reason'):
+            self.assertIn(rospy.get_param('~reason'), reasons)
+        else:
+            self.assertEqual(reasons, [])
+
+    def test_restarted_nodes(self):
+        expected = rospy.get_param('~restarted', [])
+        self.assertEqual(sorted(self.summary['node_restarts']), sorted(expected))
 
     def test_metrics_on_disk_match(self):
         with open(self.summary['files']['metrics']) as stream:

@@ -26,7 +26,7 @@ class EvaluatorConfig:
     final_distance_limit: float = 1.0
     watch_nodes: tuple = ()
     startup_timeout: float = 60.0
-    respawn_grace: float = 5.0
+    respawn_grace: float = 15.0
     stall_timeout: float = 30.0
 
 

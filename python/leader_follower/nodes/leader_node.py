@@ -5,7 +5,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Pose, Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
-from leader_follower.leader_tour import run_tour
+from leader_follower.leader_tour import TourProgress, run_tour
 from leader_follower.msg import MissionState
 from leader_follower.nodes.common import main_exit, private, required
 from leader_follower.waypoints import load_waypoints
@@ -42,13 +42,28 @@ class LeaderNode:
             rospy.logfatal('leader: no move_base action server at %s within %.0f s (sim time): '
                            'is navigation running?', self.action, self.server_timeout)
             return 1
-        if self.start_delay > 0:
+        resume = self.stored_progress()
+        if resume is None and self.start_delay > 0:
             rospy.sleep(self.start_delay)
         run_tour(self.rooms, self.navigate, self.announce, self.log, self.continue_after_abort,
-                 rospy.is_shutdown, self.retries)
+                 rospy.is_shutdown, self.retries, resume, self.store_progress)
         if not self.exit_when_done and not rospy.is_shutdown():
             rospy.spin()  # keeps the latched end state available to late subscribers
         return 0
+
+    def stored_progress(self):
+        """The progress a previous run of this node left on the parameter server (the node
+        was respawned), or None for a new tour."""
+        try:
+            return TourProgress.from_param(rospy.get_param('~tour_progress', None), self.rooms)
+        except ValueError as error:
+            rospy.logwarn('leader: not resuming: ~%s; starting the tour from its first room',
+                          error)
+            return None
+
+    @staticmethod
+    def store_progress(progress):
+        rospy.set_param('~tour_progress', progress.as_param())
 
     @staticmethod
     def log(level, text):
