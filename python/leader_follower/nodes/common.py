@@ -1,8 +1,13 @@
-"""Parameter reading and the start-up wrapper shared by the mission nodes."""
+"""Parameter reading, callback guarding and the start-up wrapper shared by the mission
+nodes."""
+import functools
 import sys
+import traceback
 from dataclasses import fields
 
 import rospy
+
+_failures = []  # tracebacks of guarded callbacks that raised; the node then exits with 1
 
 
 class NodeConfigError(ValueError):
@@ -32,6 +37,27 @@ def dataclass_params(cls, where):
     return cls(**{f.name: private(f.name, getattr(default, f.name), where) for f in fields(cls)})
 
 
+def guarded(callback, where):
+    """`callback` for a rospy Timer or Subscriber, made to fail loudly: an exception in it
+    logs the traceback and shuts the node down, so that it exits with status 1 (and a
+    launch with respawn starts it again) instead of losing only that thread and staying up,
+    frozen."""
+    @functools.wraps(callback)
+    def call(*args):
+        try:
+            return callback(*args)
+        except Exception:  # any failure: the node must not go on without this callback
+            if rospy.is_shutdown():
+                return None
+            text = traceback.format_exc()
+            _failures.append(text)
+            rospy.logfatal('%s: %s raised; stopping the node:\n%s', where,
+                           getattr(callback, '__name__', 'a callback'), text)
+            rospy.signal_shutdown('%s: a callback raised' % where)
+            return None
+    return call
+
+
 def run(name, node_class, anonymous=False):
     """init_node, build the node and run it; a bad parameter ends it with a message, no
     traceback. Returns the process exit code."""
@@ -46,7 +72,9 @@ def run(name, node_class, anonymous=False):
         rospy.logerr('%s: sim time moved backwards (a /world/reset?); stopping', name)
         return 1
     except rospy.ROSInterruptException:
-        return 0
+        return 1 if _failures else 0
+    if _failures:
+        return 1
     return 0 if code is None else code
 
 

@@ -6,7 +6,7 @@ from geometry_msgs.msg import PoseStamped, TransformStamped
 from leader_follower.fiducial_frames import Detection, FiducialFrames
 from leader_follower.goal_geometry import face_yaw_in_map
 from leader_follower.msg import FiducialTransformArray
-from leader_follower.nodes.common import main_exit, private
+from leader_follower.nodes.common import guarded, main_exit, private
 
 
 class FiducialBroadcasterNode:
@@ -27,12 +27,13 @@ class FiducialBroadcasterNode:
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.pose_pub = rospy.Publisher('~marker_in_map', PoseStamped, queue_size=1)
         self.last_stamp = None
-        rospy.Subscriber('/fiducial_transforms', FiducialTransformArray, self.on_fiducials,
-                         queue_size=5)
+        rospy.Subscriber('/fiducial_transforms', FiducialTransformArray,
+                         guarded(self.on_fiducials, where), queue_size=5)
 
     def run(self):
         if self.report_rate > 0:
-            rospy.Timer(rospy.Duration(1.0 / self.report_rate), self.report, reset=True)
+            rospy.Timer(rospy.Duration(1.0 / self.report_rate),
+                        guarded(self.report, 'fiducial_broadcaster'), reset=True)
         rospy.spin()
         return 0
 
