@@ -41,8 +41,10 @@ clearing_rotation_allowed: true
 costmap_publish_frequency: 1.0
 
 # --- costmap (costmap_2d names) ---
-# Robot footprint in base_footprint, m. Default: the TurtleBot3 Waffle's (below).
-footprint: [[-0.205, -0.145], [-0.205, 0.145], [0.077, 0.145], [0.077, -0.145]]
+# Robot footprint in base_footprint, a list of [x, y] in m. Default: the TurtleBot3 Waffle's,
+# from the robot model (cpp/include/leader_follower/world/waffle.hpp), so it is not repeated
+# here; set it only for another robot.
+# footprint: [[x0, y0], [x1, y1], [x2, y2], ...]
 # The footprint keeps this margin from laser obstacles (a laser hit marks the whole 5 cm cell
 # it falls in, so the surface may be anywhere in it; static walls are kept off by
 # plan_clearance). Default 0.075 m.
@@ -51,8 +53,16 @@ footprint_padding: 0.075
 inflation_radius: 1.0
 # Exponential decay of the inflation cost, 1/m (costmap_2d's formula). Default 3.0.
 cost_scaling_factor: 3.0
-# Unknown map cells count as obstacles. Default true.
-unknown_is_obstacle: true
+# Map cells of unknown_cost_value (map_server's -1) are unknown. track_unknown_space true
+# keeps them unknown (cost 255, published -1) and never routes the planner or the controller
+# through them: the simulator's unknown_is_solid (true in every world file, its default)
+# treats them as walls. false makes them free space, for a world with unknown_is_solid false.
+# Defaults true and -1.
+track_unknown_space: true
+unknown_cost_value: -1
+# The footprint keeps this margin from the points of the latest scan themselves (exact
+# positions: only the range noise matters). Default 0.02 m.
+scan_padding: 0.02
 # Laser returns farther than this do not mark obstacles. Default 3.0 m.
 obstacle_range: 3.0
 # Laser rays clear obstacles up to this distance. Default 3.5 m.
@@ -82,6 +92,9 @@ cost_weight: 0.5
 # --- local controller (TurtleBot3 DWA names where they exist) ---
 # Default 0.26 m/s (the Waffle's maximum; larger values are refused).
 max_vel_x: 0.26
+# Fastest backing out (negative; 0 never backs out), used only when neither the plan's
+# command nor a turn on the spot is clear. Default -0.1 m/s.
+min_vel_x: -0.1
 # Default 1.82 rad/s (the Waffle's maximum; larger values are refused).
 max_vel_theta: 1.82
 # Slowest turn on the spot. Default 0.3 rad/s.
@@ -104,6 +117,12 @@ rotate_to_heading_angle: 0.8
 # min_speed_scale * max_vel_x. Defaults 0.4 m and 0.3.
 slowdown_distance: 0.4
 min_speed_scale: 0.3
-# Each command is simulated this far ahead and the footprint checked against the costmap
-# (static map and laser obstacles). Default 1.0 s.
+# Each command is simulated this far ahead and the footprint swept on the way checked
+# against the costmap (static map and laser obstacles) and the latest scan; a turn on the
+# spot only starts when the footprint swept through the whole turn is clear. Requests on
+# cmd_vel_request are checked over the same horizon. Default 1.0 s.
 sim_time: 1.0
+# When the plan's command is blocked: speeds (min_vel_x..max_vel_x) and turn rates sampled,
+# rolled out for sim_time, the clear one nearest the plan kept (DWA's names). Defaults 5, 9.
+vx_samples: 5
+vth_samples: 9

@@ -4,6 +4,7 @@ add_library(leader_follower_nav
   ompl_planner.cpp
   roadmap.cpp
   controller.cpp
+  motion_check.cpp
   navigator.cpp
   goal_check.cpp)
 target_include_directories(leader_follower_nav PUBLIC ${LF_INCLUDE_DIR})

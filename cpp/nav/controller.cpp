@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "leader_follower/nav/unicycle.hpp"
+
 namespace leader_follower {
 namespace nav {
 namespace {
@@ -22,7 +24,7 @@ double approach(double from, double to, double max_step) {
 }  // namespace
 
 Controller::Controller(const Costmap& costmap, const ControllerParams& params)
-    : costmap_(costmap), params_(params) {}
+    : costmap_(costmap), check_(costmap), params_(params) {}
 
 void Controller::setPlan(const Path& path, double goal_yaw) {
   path_ = path;
@@ -50,38 +52,55 @@ double Controller::updateProgress(const Pose2D& pose) {
 }
 
 Twist Controller::limit(Twist target, double dt) const {
-  target.v = std::clamp(target.v, 0.0, params_.max_vel_x);
+  target.v = std::clamp(target.v, std::min(0.0, params_.min_vel_x), params_.max_vel_x);
   target.w = std::clamp(target.w, -params_.max_vel_theta, params_.max_vel_theta);
   return {approach(last_.v, target.v, params_.acc_lim_x * dt),
           approach(last_.w, target.w, params_.acc_lim_theta * dt)};
 }
 
-bool Controller::trajectoryFree(const Pose2D& start, const Twist& cmd, double dt) const {
-  // Driving is checked sim_time ahead; a turn on the spot only for as long as it takes to
-  // stop turning (one cycle, then braking), so that turning close to walls does not crawl.
-  const double horizon = std::abs(cmd.v) > 1e-6
-                             ? params_.sim_time
-                             : dt + std::abs(cmd.w) / (2.0 * params_.acc_lim_theta) + 0.1;
-  // Steps short enough that the footprint never moves more than half a cell between checks.
-  const double speed = std::abs(cmd.v) + std::abs(cmd.w) * costmap_.circumscribedRadius();
-  if (speed < 1e-6) return !costmap_.footprintCollides(start);
-  const double step = std::min(0.1, 0.5 * costmap_.resolution() / speed);
-  Pose2D pose = start;
-  for (double t = 0.0; t <= horizon + 1e-9; t += step) {
-    if (costmap_.footprintCollides(pose)) return false;
-    pose.x += cmd.v * std::cos(pose.theta) * step;
-    pose.y += cmd.v * std::sin(pose.theta) * step;
-    pose.theta = normalizeAngle(pose.theta + cmd.w * step);
-  }
-  return true;
-}
-
-Twist Controller::safe(const Pose2D& pose, const Twist& cmd, double dt) const {
+Twist Controller::safe(const Pose2D& pose, const Twist& cmd) const {
   for (double scale : {1.0, 0.5, 0.25, 0.1}) {
     const Twist scaled{cmd.v * scale, cmd.w * scale};
-    if (trajectoryFree(pose, scaled, dt)) return scaled;
+    if (check_.rolloutFree(pose, scaled, params_.sim_time)) return scaled;
   }
   return {0.0, 0.0};
+}
+
+Twist Controller::turn(const Pose2D& pose, double angle, double dt) const {
+  for (double a : {angle, angle - std::copysign(2.0 * M_PI, angle)}) {
+    if (!check_.turnFree(pose, a)) continue;
+    const Twist cmd = limit({0.0, turnRate(a)}, dt);
+    // Still turning the old way while it brakes: that part must be clear as well.
+    if (cmd.w * a >= 0.0 || check_.rolloutFree(pose, cmd, params_.sim_time)) return cmd;
+  }
+  return {0.0, 0.0};
+}
+
+Twist Controller::escape(const Pose2D& pose, const Point2D& target, double dt) const {
+  const int nv = std::max(2, params_.vx_samples), nw = std::max(1, params_.vth_samples);
+  const double min_v = std::min(0.0, params_.min_vel_x);
+  Twist best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < nv; ++i) {
+    const double v = min_v + (params_.max_vel_x - min_v) * i / (nv - 1);
+    if (std::abs(v) < 0.02) continue;  // turns on the spot are turn()'s, with the whole sweep
+    for (int j = 0; j < nw; ++j) {
+      const double w =
+          nw == 1 ? 0.0 : params_.max_vel_theta * (-1.0 + 2.0 * j / static_cast<double>(nw - 1));
+      const Twist candidate = limit({v, w}, dt);
+      if (std::abs(candidate.v) < 1e-3 || !check_.rolloutFree(pose, candidate, params_.sim_time))
+        continue;
+      const Pose2D end = integrateUnicycle(pose, candidate, params_.sim_time);
+      const Pose2D local = relativePose(end, {target.x, target.y, 0.0});
+      const double clearance = costmap_.distanceAt(end.x, end.y) - costmap_.inscribedRadius();
+      const double cost = std::hypot(local.x, local.y) +
+                          0.2 * std::abs(std::atan2(local.y, local.x)) +
+                          0.5 * std::max(0.0, params_.slowdown_distance - clearance) +
+                          (candidate.v < 0.0 ? 0.05 : 0.0);
+      if (cost < best_cost) best_cost = cost, best = candidate;
+    }
+  }
+  return best;
 }
 
 double Controller::turnRate(double error) const {
@@ -95,7 +114,9 @@ double Controller::turnRate(double error) const {
 
 Twist Controller::rotate(const Pose2D& pose, double w, double dt) {
   Twist cmd = limit({0.0, w}, dt);
-  if (!trajectoryFree(pose, {0.0, cmd.w}, dt)) cmd = limit({0.0, 0.0}, dt);
+  // Clear at least through the angle it needs to stop, and a margin.
+  const double stop = cmd.w * cmd.w / (2.0 * params_.acc_lim_theta) + std::abs(cmd.w) * dt + 0.1;
+  if (!check_.turnFree(pose, std::copysign(stop, cmd.w))) cmd = {0.0, 0.0};
   last_ = cmd;
   return cmd;
 }
@@ -113,6 +134,9 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
   if (goal_dist <= params_.xy_goal_tolerance) xy_reached_ = true;
 
   Twist target;
+  Point2D aim = goal;
+  bool in_place = false;  // a turn on the spot through turn_angle
+  double turn_angle = 0.0;
   if (xy_reached_) {
     const double err = normalizeAngle(goal_yaw_ - pose.theta);
     if (std::abs(err) <= params_.yaw_goal_tolerance && std::abs(last_.v) < 1e-3 &&
@@ -123,17 +147,20 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
     }
     out.status = ControlStatus::kRotatingToGoal;
     // Aim at half the tolerance, so that the robot's lag ends inside it, not beyond.
-    target.w = std::abs(err) <= 0.5 * params_.yaw_goal_tolerance ? 0.0 : turnRate(err);
+    in_place = std::abs(err) > 0.5 * params_.yaw_goal_tolerance;
+    turn_angle = err;
   } else {
     const double lookahead = std::clamp(last_.v * params_.lookahead_time,
                                         params_.min_lookahead_dist, params_.max_lookahead_dist);
     size_t i = progress_;
     while (i + 1 < path_.size() && std::hypot(path_[i].x - pose.x, path_[i].y - pose.y) < lookahead)
       ++i;
-    const Pose2D local = relativePose(pose, {path_[i].x, path_[i].y, 0.0});
+    aim = path_[i];
+    const Pose2D local = relativePose(pose, {aim.x, aim.y, 0.0});
     const double alpha = std::atan2(local.y, local.x);
     if (std::abs(alpha) > params_.rotate_to_heading_angle) {
-      target.w = turnRate(alpha);
+      in_place = true;
+      turn_angle = alpha;
     } else {
       const double l2 = std::max(local.x * local.x + local.y * local.y, 1e-6);
       const double curvature = 2.0 * local.y / l2;
@@ -147,12 +174,16 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
       target = {v, v * curvature};
     }
   }
-  Twist cmd = safe(pose, limit(target, dt), dt);
-  // A turn on the spot that is blocked one way may be free the other way round.
-  if (cmd.v == 0.0 && cmd.w == 0.0 && target.v == 0.0 && target.w != 0.0)
-    cmd = safe(pose, limit({0.0, -target.w}, dt), dt);
-  if (cmd.v == 0.0 && cmd.w == 0.0 && (target.v != 0.0 || target.w != 0.0))
-    out.status = ControlStatus::kBlocked;
+  Twist cmd;
+  if (in_place) {
+    cmd = turn(pose, turn_angle, dt);
+  } else {
+    cmd = safe(pose, limit(target, dt));
+  }
+  const bool wanted = in_place || target.v != 0.0 || target.w != 0.0;
+  // Neither the turn nor the plan's arc is clear: arc or back out instead.
+  if (wanted && cmd.v == 0.0 && cmd.w == 0.0 && !xy_reached_) cmd = escape(pose, aim, dt);
+  if (wanted && cmd.v == 0.0 && cmd.w == 0.0) out.status = ControlStatus::kBlocked;
   last_ = cmd;
   out.cmd = cmd;
   return out;

@@ -52,6 +52,8 @@ Costmap::Costmap(const OccupancyMap& map, const CostmapParams& params)
     throw std::invalid_argument("costmap: the map is empty or its size does not match its data");
   if (params_.footprint.size() < 3)
     throw std::invalid_argument("costmap: footprint needs at least 3 points");
+  if (!(params_.scan_padding >= 0.0))
+    throw std::invalid_argument("costmap: scan_padding must be >= 0");
   if (!(params_.footprint_padding >= 0.0) || params_.footprint_padding > params_.inflation_radius)
     throw std::invalid_argument("costmap: footprint_padding must be in [0, inflation_radius]");
   if (!(params_.inflation_radius >= 0.0) || !(params_.cost_scaling_factor > 0.0))
@@ -86,7 +88,7 @@ void Costmap::computeStaticDistance() {
     for (int cx = 0; cx < map_.width; ++cx) {
       const int8_t v = map_.at(cx, cy);
       const bool obstacle =
-          v >= kOccupiedThreshold || (v == OccupancyMap::kUnknown && params_.unknown_is_obstacle);
+          v == params_.unknown_cost_value ? params_.track_unknown_space : v >= kOccupiedThreshold;
       free_mask.at<uint8_t>(cy, cx) = obstacle ? 0 : 255;
     }
   cv::Mat dist;
@@ -120,7 +122,7 @@ uint8_t Costmap::costFromDistance(float d) const {
 }
 
 uint8_t Costmap::cost(int cx, int cy) const {
-  if (!params_.unknown_is_obstacle && isUnknown(cx, cy) && !isLaserObstacle(cx, cy))
+  if (params_.track_unknown_space && isUnknown(cx, cy) && !isLaserObstacle(cx, cy))
     return kNoInformation;
   return costFromDistance(distance(cx, cy));
 }
@@ -136,6 +138,9 @@ void Costmap::updateLaser(const Point2D& origin, const std::vector<Beam>& beams)
   if (!worldToCell(origin.x, origin.y, &ox, &oy)) return;
   bool changed = false;
   const double res = map_.resolution;
+  scan_points_.clear();
+  for (const Beam& beam : beams)
+    if (beam.hit) scan_points_.push_back(beam.end);
   for (const Beam& beam : beams) {
     double dx = beam.end.x - origin.x, dy = beam.end.y - origin.y;
     const double length = std::hypot(dx, dy);
@@ -173,6 +178,11 @@ void Costmap::clearLaserObstacles(const Point2D& center, double keep_radius) {
     if (keep_radius <= 0.0 || std::hypot(x - center.x, y - center.y) > keep_radius)
       laser_marked_[c] = 0;
   }
+  auto far = [&](const Point2D& p) {
+    return keep_radius <= 0.0 || std::hypot(p.x - center.x, p.y - center.y) > keep_radius;
+  };
+  scan_points_.erase(std::remove_if(scan_points_.begin(), scan_points_.end(), far),
+                     scan_points_.end());
   recomputeLaserDistance();
 }
 
@@ -203,11 +213,25 @@ void Costmap::recomputeLaserDistance() {
   }
 }
 
-bool Costmap::footprintCollides(const Pose2D& pose) const {
-  const float d = distanceAt(pose.x, pose.y);
-  if (d >= circumscribed_radius_ + params_.footprint_padding + map_.resolution) return false;
-  const float padding = static_cast<float>(params_.footprint_padding);
+bool Costmap::footprintCollides(const Pose2D& pose, bool padded) const {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double scan_padding = padded ? params_.scan_padding : 0.0;
+  const double reach = circumscribed_radius_ + scan_padding;
+  for (const Point2D& p : scan_points_) {
+    const double dx = p.x - pose.x, dy = p.y - pose.y;
+    if (dx * dx + dy * dy > reach * reach) continue;
+    // The point in the robot frame, against the footprint grown by scan_padding.
+    const Point2D local{c * dx + s * dy, -s * dx + c * dy};
+    if (insidePolygon(params_.footprint, local.x, local.y)) return true;
+    for (size_t i = 0; i < params_.footprint.size(); ++i)
+      if (pointSegmentDistance(local, params_.footprint[i],
+                               params_.footprint[(i + 1) % params_.footprint.size()]) <=
+          scan_padding)
+        return true;
+  }
+  const float padding = padded ? static_cast<float>(params_.footprint_padding) : 0.0f;
+  const float d = distanceAt(pose.x, pose.y);
+  if (d >= circumscribed_radius_ + padding + map_.resolution) return false;
   for (const Point2D& p : footprint_samples_) {
     int cx = 0, cy = 0;
     if (!worldToCell(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y, &cx, &cy)) return true;

@@ -199,7 +199,7 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   int cx = 0, cy = 0;
   if (!costmap_.worldToCell(goal.x, goal.y, &cx, &cy)) return finish("goal is outside the map");
   if (costmap_.distance(cx, cy) <= costmap_.inscribedRadius())
-    return finish(costmap_.isUnknown(cx, cy) && costmap_.params().unknown_is_obstacle
+    return finish(costmap_.isUnknown(cx, cy) && costmap_.params().track_unknown_space
                       ? "goal is in unknown space"
                       : "goal is in an obstacle");
   if (!costmap_.worldToCell(start.x, start.y, &cx, &cy)) return finish("start is outside the map");

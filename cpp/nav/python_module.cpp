@@ -41,8 +41,9 @@ nav::CostmapParams costmapParams(const py::kwargs& kwargs) {
                         {"cost_scaling_factor", &P::cost_scaling_factor},
                         {"obstacle_range", &P::obstacle_range},
                         {"raytrace_range", &P::raytrace_range},
-                        {"footprint_padding", &P::footprint_padding}},
-                       {{"unknown_is_obstacle", &P::unknown_is_obstacle}});
+                        {"footprint_padding", &P::footprint_padding},
+                        {"scan_padding", &P::scan_padding}},
+                       {{"track_unknown_space", &P::track_unknown_space}});
 }
 
 nav::PlannerParams plannerParams(const py::kwargs& kwargs) {
@@ -72,6 +73,7 @@ nav::PlannerParams plannerParams(const py::kwargs& kwargs) {
 nav::ControllerParams controllerParams(const py::kwargs& kwargs) {
   using P = nav::ControllerParams;
   return fromKwargs<P>(kwargs, {{"max_vel_x", &P::max_vel_x},
+                                {"min_vel_x", &P::min_vel_x},
                                 {"max_vel_theta", &P::max_vel_theta},
                                 {"min_in_place_vel_theta", &P::min_in_place_vel_theta},
                                 {"acc_lim_x", &P::acc_lim_x},

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "leader_follower/nav/goal_check.hpp"
+#include "leader_follower/nav/motion_check.hpp"
 
 namespace leader_follower {
 namespace nav {
@@ -54,6 +55,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseRos::onScan, this);
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseRos::onOdom, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseRos::onSimpleGoal, this);
+  request_sub_ = nh_.subscribe("cmd_vel_request", 1, &MoveBaseRos::onVelocityRequest, this);
   make_plan_srv_ = nh_.advertiseService("move_base/make_plan", &MoveBaseRos::onMakePlan, this);
   control_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.controller_frequency),
                                    &MoveBaseRos::onControl, this);
@@ -185,6 +187,36 @@ void MoveBaseRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) 
   goal.header.stamp = ros::Time::now();
   goal.goal.target_pose = *msg;
   goal_pub_.publish(goal);
+}
+
+void MoveBaseRos::onVelocityRequest(const geometry_msgs::Twist::ConstPtr& msg) {
+  const Twist request{msg->linear.x, msg->angular.z};
+  std::string reason;
+  Twist cmd;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (serving_) {
+      ROS_WARN_THROTTLE(2.0, "move_base: cmd_vel_request ignored while a goal is active");
+      return;
+    }
+    Pose2D robot;
+    bool fresh = false;
+    if (!std::isfinite(request.v) || !std::isfinite(request.w))
+      reason = "refused: the request is not finite";
+    else if (!costmap_)
+      reason = "refused: no map received on " + params_.map_topic + " yet";
+    else if (robotPose(&robot, &reason, &fresh) && fresh)
+      cmd = MotionCheck(*costmap_).filter(robot, request, params_.controller.sim_time, &reason);
+    else
+      reason = "refused: " + reason;
+  }
+  if (!reason.empty())
+    ROS_WARN_THROTTLE(1.0, "move_base: cmd_vel_request (%.2f m/s, %.2f rad/s) %s", request.v,
+                      request.w, reason.c_str());
+  geometry_msgs::Twist out;
+  out.linear.x = cmd.v;
+  out.angular.z = cmd.w;
+  cmd_pub_.publish(out);
 }
 
 void MoveBaseRos::onGoal() {

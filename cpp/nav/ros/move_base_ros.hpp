@@ -2,6 +2,7 @@
 
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -24,6 +25,8 @@ namespace nav {
 // The ROS edge of navigation, move_base's contract: the `move_base` action, the
 // `move_base_simple/goal` topic, the `move_base/make_plan` service, cmd_vel only while a
 // goal is served, the plan and the costmap for rviz. Everything else is the Navigator.
+// Velocity requests of other nodes (`cmd_vel_request`) reach cmd_vel only while no goal is
+// served, and only after the same footprint check as the controller's (MotionCheck).
 class MoveBaseRos {
  public:
   // Throws std::invalid_argument on a bad parameter.
@@ -37,6 +40,7 @@ class MoveBaseRos {
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
   void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onVelocityRequest(const geometry_msgs::Twist::ConstPtr& msg);
   void onGoal();
   void onPreempt();
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
@@ -57,7 +61,7 @@ class MoveBaseRos {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher cmd_pub_, plan_pub_, costmap_pub_, goal_pub_, current_goal_pub_;
-  ros::Subscriber map_sub_, scan_sub_, odom_sub_, simple_goal_sub_;
+  ros::Subscriber map_sub_, scan_sub_, odom_sub_, simple_goal_sub_, request_sub_;
   ros::ServiceServer make_plan_srv_;
   ros::Timer control_timer_, costmap_timer_;
   std::unique_ptr<Server> server_;

@@ -133,11 +133,17 @@ MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHand
   CostmapParams& c = p.costmap;
   r.nonNegative("inflation_radius", &c.inflation_radius);
   r.positive("cost_scaling_factor", &c.cost_scaling_factor);
-  r.flag("unknown_is_obstacle", &c.unknown_is_obstacle);
+  r.flag("track_unknown_space", &c.track_unknown_space);
+  r.integer("unknown_cost_value", &c.unknown_cost_value, -1);
+  if (c.unknown_cost_value > 100)
+    throw std::invalid_argument("parameter " + pnh.resolveName("unknown_cost_value") + " = " +
+                                std::to_string(c.unknown_cost_value) +
+                                ": must be a map value, -1..100");
   r.positive("obstacle_range", &c.obstacle_range);
   r.positive("raytrace_range", &c.raytrace_range);
   r.footprint("footprint", &c.footprint);
   r.nonNegative("footprint_padding", &c.footprint_padding);
+  r.nonNegative("scan_padding", &c.scan_padding);
 
   PlannerParams& pl = p.planner;
   r.nonNegative("plan_clearance", &pl.plan_clearance);
@@ -151,6 +157,9 @@ MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHand
 
   ControllerParams& ct = p.controller;
   r.positive("max_vel_x", &ct.max_vel_x);
+  r.number(
+      "min_vel_x", &ct.min_vel_x, [](double v) { return v <= 0.0; },
+      "must be <= 0 (0: never back out)");
   r.positive("max_vel_theta", &ct.max_vel_theta);
   r.nonNegative("min_in_place_vel_theta", &ct.min_in_place_vel_theta);
   r.positive("acc_lim_x", &ct.acc_lim_x);
@@ -166,6 +175,8 @@ MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHand
       "min_speed_scale", &ct.min_speed_scale, [](double v) { return v > 0.0 && v <= 1.0; },
       "must be in (0, 1]");
   r.positive("sim_time", &ct.sim_time);
+  r.integer("vx_samples", &ct.vx_samples, 2);
+  r.integer("vth_samples", &ct.vth_samples, 1);
 
   NavigatorParams& n = p.navigator;
   r.nonNegative("planner_frequency", &n.planner_frequency);
@@ -178,11 +189,15 @@ MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHand
   r.flag("clearing_rotation_allowed", &n.clearing_rotation_allowed);
   r.rejectUnknown();
 
-  if (ct.max_vel_x > 0.26 || ct.max_vel_theta > 1.82)
-    throw std::invalid_argument("parameters " + pnh.resolveName("max_vel_x") + " = " +
-                                std::to_string(ct.max_vel_x) +
-                                ", max_vel_theta = " + std::to_string(ct.max_vel_theta) +
-                                ": a TurtleBot3 Waffle allows at most 0.26 m/s and 1.82 rad/s");
+  namespace waffle = world::waffle;
+  if (ct.max_vel_x > waffle::kMaxLinearSpeed || ct.max_vel_theta > waffle::kMaxAngularSpeed ||
+      -ct.min_vel_x > waffle::kMaxLinearSpeed)
+    throw std::invalid_argument(
+        "parameters " + pnh.resolveName("max_vel_x") + " = " + std::to_string(ct.max_vel_x) +
+        ", min_vel_x = " + std::to_string(ct.min_vel_x) +
+        ", max_vel_theta = " + std::to_string(ct.max_vel_theta) +
+        ": a TurtleBot3 Waffle allows at most " + std::to_string(waffle::kMaxLinearSpeed) +
+        " m/s and " + std::to_string(waffle::kMaxAngularSpeed) + " rad/s");
   if (ct.min_lookahead_dist > ct.max_lookahead_dist)
     throw std::invalid_argument("parameter " + pnh.resolveName("min_lookahead_dist") +
                                 ": must not exceed max_lookahead_dist");

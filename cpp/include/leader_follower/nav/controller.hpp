@@ -1,6 +1,7 @@
 #pragma once
 
 #include "leader_follower/nav/costmap.hpp"
+#include "leader_follower/nav/motion_check.hpp"
 
 namespace leader_follower {
 namespace nav {
@@ -8,6 +9,7 @@ namespace nav {
 // Names as in the TurtleBot3 DWA configuration where one exists.
 struct ControllerParams {
   double max_vel_x = 0.26;               // m/s
+  double min_vel_x = -0.1;               // m/s, < 0: backing out at up to this speed
   double max_vel_theta = 1.82;           // rad/s
   double min_in_place_vel_theta = 0.3;   // rad/s, slowest useful turn on the spot
   double acc_lim_x = 2.5;                // m/s^2
@@ -21,6 +23,8 @@ struct ControllerParams {
   double slowdown_distance = 0.4;        // m beyond the inscribed radius where slowing starts
   double min_speed_scale = 0.3;          // fraction of max_vel_x kept right next to obstacles
   double sim_time = 1.0;                 // s the command is simulated ahead for collisions
+  int vx_samples = 5;                    // speeds sampled when the plan's command is blocked
+  int vth_samples = 9;                   // turn rates sampled when it is blocked
 };
 
 enum class ControlStatus { kFollowing, kRotatingToGoal, kReached, kBlocked };
@@ -34,7 +38,11 @@ struct ControlOutput {
 // Regulated pure pursuit on the global plan: turns on the spot towards the plan when the
 // heading error is large, slows with curvature, near obstacles and at the goal, keeps the
 // velocity and acceleration limits, and only sends a command whose footprint stays clear of
-// the costmap's obstacles (static and laser) for sim_time.
+// the costmap's obstacles (static and laser) and of the latest scan for sim_time. A turn on
+// the spot starts only when the footprint swept through the whole turn is clear (one way
+// round or the other); when it is not, or the plan's command is blocked, DWA-style samples
+// of arcs and backing-out motions are rolled out and the clear one that brings the robot
+// closest to the plan's lookahead point, facing it, is sent.
 class Controller {
  public:
   Controller(const Costmap& costmap, const ControllerParams& params);
@@ -54,10 +62,15 @@ class Controller {
   double updateProgress(const Pose2D& pose);
   Twist limit(Twist target, double dt) const;
   double turnRate(double error) const;
-  bool trajectoryFree(const Pose2D& pose, const Twist& cmd, double dt) const;
-  Twist safe(const Pose2D& pose, const Twist& cmd, double dt) const;
+  Twist safe(const Pose2D& pose, const Twist& cmd) const;
+  // A turn on the spot through `angle` (signed), or the long way round; zero when neither
+  // sweeps clear.
+  Twist turn(const Pose2D& pose, double angle, double dt) const;
+  // The best clear sampled arc or backing-out motion towards `target`; zero when none.
+  Twist escape(const Pose2D& pose, const Point2D& target, double dt) const;
 
   const Costmap& costmap_;
+  MotionCheck check_;
   ControllerParams params_;
   Path path_;
   double goal_yaw_ = 0.0;

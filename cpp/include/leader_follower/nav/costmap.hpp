@@ -13,13 +13,20 @@ namespace nav {
 struct CostmapParams {
   double inflation_radius = 1.0;     // m, costs fall to zero beyond this distance
   double cost_scaling_factor = 3.0;  // 1/m, exponential decay rate of the inflation cost
-  bool unknown_is_obstacle = true;   // unknown map cells are obstacles (else free)
-  double obstacle_range = 3.0;       // m, laser hits farther than this are not marked
-  double raytrace_range = 3.5;       // m, laser rays clear cells up to this distance
+  // costmap_2d's names. Map cells of value unknown_cost_value are unknown; tracked, they
+  // stay unknown (cost 255, published -1) and are never traversed, as the simulator's
+  // unknown_is_solid: true treats them as walls; untracked they are free space.
+  bool track_unknown_space = true;
+  int unknown_cost_value = -1;
+  double obstacle_range = 3.0;  // m, laser hits farther than this are not marked
+  double raytrace_range = 3.5;  // m, laser rays clear cells up to this distance
   Footprint footprint = waffleFootprint();
   // Margin kept from laser obstacles by footprintCollides: a hit marks the cell it falls in,
   // so the surface may lie anywhere in that cell (costmap_2d's name). Default 0.075 m.
   double footprint_padding = 0.075;
+  // Margin kept from the points of the latest scan themselves (exact positions, so only
+  // the range noise matters). Default 0.02 m.
+  double scan_padding = 0.02;
 };
 
 // A 2-D costmap on the navigation map's grid with costmap_2d's cost values: a static layer
@@ -59,7 +66,7 @@ class Costmap {
   // The costmap_2d cost of a cell (0..254; 255 for unknown space when tracked).
   uint8_t cost(int cx, int cy) const;
   uint8_t costAt(double x, double y) const;
-  bool isUnknown(int cx, int cy) const { return map_.at(cx, cy) == OccupancyMap::kUnknown; }
+  bool isUnknown(int cx, int cy) const { return map_.at(cx, cy) == params_.unknown_cost_value; }
   bool isStaticObstacle(int cx, int cy) const { return static_distance_[index(cx, cy)] == 0.0f; }
   bool isLaserObstacle(int cx, int cy) const { return laser_marked_[index(cx, cy)] != 0; }
   size_t laserObstacleCount() const { return laser_cells_.size(); }
@@ -74,13 +81,18 @@ class Costmap {
     bool hit = false;
   };
   void updateLaser(const Point2D& origin, const std::vector<Beam>& beams);
-  // Removes every laser obstacle farther than keep_radius from center (move_base's
-  // clear-costmap recovery keeps the ones close to the robot); keep_radius 0 removes all.
+  // Removes every laser obstacle (and scan point) farther than keep_radius from center
+  // (move_base's clear-costmap recovery keeps the ones close to the robot); 0 removes all.
   void clearLaserObstacles(const Point2D& center = {}, double keep_radius = 0.0);
 
   // True when the footprint at this pose touches a static obstacle cell, comes within
-  // footprint_padding of a laser obstacle cell, or leaves the map.
-  bool footprintCollides(const Pose2D& pose) const;
+  // footprint_padding of a laser obstacle cell or within scan_padding of a point of the
+  // latest scan, or leaves the map.
+  bool footprintCollides(const Pose2D& pose) const { return footprintCollides(pose, true); }
+  // padded false: touching itself only (no footprint_padding, no scan_padding).
+  bool footprintCollides(const Pose2D& pose, bool padded) const;
+  // The returns of the latest scan (map frame), as updateLaser received them.
+  const std::vector<Point2D>& scanPoints() const { return scan_points_; }
 
   // The whole grid as nav_msgs/OccupancyGrid values (0..100, -1 unknown), row-major.
   std::vector<int8_t> toOccupancyData() const;
@@ -101,6 +113,7 @@ class Costmap {
   std::vector<int> laser_cells_;            // indices of marked cells
   std::vector<int> laser_dirty_;            // cells whose laser distance is finite
   std::vector<Point2D> footprint_samples_;  // points covering the footprint, base frame
+  std::vector<Point2D> scan_points_;        // returns of the latest scan, map frame
   uint64_t version_ = 0;
 };
 

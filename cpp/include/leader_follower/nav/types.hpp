@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "leader_follower/core/geometry.hpp"
+#include "leader_follower/world/waffle.hpp"
 
 namespace leader_follower {
 namespace nav {
@@ -33,9 +34,11 @@ inline double pathLength(const Path& path) {
 // A footprint polygon in the robot's base frame (x forward, y left), metres.
 using Footprint = std::vector<Point2D>;
 
-// The TurtleBot3 Waffle's footprint (docs/architecture.md).
+// The TurtleBot3 Waffle's footprint, from the robot model (world/waffle.hpp).
 inline Footprint waffleFootprint() {
-  return {{-0.205, -0.145}, {-0.205, 0.145}, {0.077, 0.145}, {0.077, -0.145}};
+  Footprint footprint;
+  for (const auto& p : world::waffle::kFootprint) footprint.push_back({p[0], p[1]});
+  return footprint;
 }
 
 // Smallest distance from the origin to an edge (costmap_2d's inscribed radius).
