@@ -1,6 +1,9 @@
 #!/usr/bin/python3
 """Benchmark of the navigation core: the OMPL planner against the grid A* baseline on the same
-costmap, and the controller's tracking error on a simulated unicycle.
+costmap, and the controller's tracking error on a simulated unicycle. --stress: the stress
+cases (test/fixtures/nav_stress) on the world simulator's Python bindings, time to each goal
+against a straight drive at max_vel_x along the plan, and contacts. --service: the whole
+mission runs (roslaunch) while a client calls make_plan of both robots; its latencies.
 
 Prints the figures, the machine and the command. Run after a build:
     source build/ws/devel/setup.bash && /usr/bin/python3 tools/bench_nav.py
@@ -11,12 +14,18 @@ import os
 import platform
 import random
 import statistics
+import subprocess
 import sys
 import time
 
+import yaml
+
 from leader_follower import _nav
+from leader_follower.machine_info import cpu_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+STRESS = os.path.join(REPO, 'test', 'fixtures', 'nav_stress')
+CONTROL_DT = 0.1  # s, controller_frequency 10 Hz
 
 
 def path_length(path):
@@ -127,13 +136,175 @@ def bench_controller(costmap, pairs, limit_s, controller):
     return errors, finished, durations
 
 
+def robot_params(robot):
+    """The controller limits of config/navigation.yaml and navigation_<robot>.yaml."""
+    params = {}
+    for name in ('navigation.yaml', f'navigation_{robot}.yaml'):
+        with open(os.path.join(REPO, 'config', name), encoding='utf-8') as f:
+            params.update(yaml.safe_load(f) or {})
+    return {key: params[key] for key in ('max_vel_x', 'min_vel_x', 'max_vel_theta')}
+
+
+def feed_scan(costmap, world, robot):
+    x, y, yaw = world.pose(robot)
+    ox, oy = _nav.LASER_OFFSET
+    origin = (x + ox * math.cos(yaw) - oy * math.sin(yaw),
+              y + ox * math.sin(yaw) + oy * math.cos(yaw))
+    scan = world.scan(robot)
+    ends, hits = [], []
+    for i, r in enumerate(scan['ranges']):
+        if math.isnan(r) or r < scan['range_min']:
+            continue
+        hit = math.isfinite(r) and r < scan['range_max']
+        length = r if hit else scan['range_max']
+        a = yaw + scan['angle_min'] + i * scan['angle_increment']
+        ends.append((origin[0] + length * math.cos(a), origin[1] + length * math.sin(a)))
+        hits.append(hit)
+    costmap.update_laser(origin, ends, hits)
+
+
+def bench_stress(_args):
+    """Each goal case of the stress rostest, driven by the navigation core on the simulator."""
+    from leader_follower import _world  # the world component's bindings, when built
+    with open(os.path.join(STRESS, 'scenarios.yaml'), encoding='utf-8') as f:
+        spec = yaml.safe_load(f)
+    world = _world.World.from_file(os.path.join(STRESS, 'world.yaml'), seed=0)
+    ticks = round(CONTROL_DT / world.dt)
+    ratios, contacts, failures = [], 0, 0
+    for case in spec['cases']:
+        if 'goal' not in case:
+            continue
+        poses = {**spec['parking'], **case['place']}
+        for robot in [r for r in world.robots if r not in case['place']] + list(case['place']):
+            world.set_robot_pose(robot, *poses[robot])
+        robot = case['robot']
+        params = robot_params(robot)
+        costmap = _nav.Costmap(os.path.join(STRESS, 'nav_stress.yaml'))
+        navigator = _nav.Navigator(costmap, {}, params)
+        world.contacts()
+        feed_scan(costmap, world, robot)
+        start = world.time
+        error = navigator.start(world.pose(robot), tuple(case['goal']), start)
+        state, text = ('aborted', error) if error else ('following', '')
+        length = _path_length(navigator.plan()) if not error else 0.0
+        while state in ('following', 'rotating_recovery') and world.time - start < 150.0:
+            if world.scan_due(robot):
+                feed_scan(costmap, world, robot)
+            step = navigator.update(world.pose(robot), world.time, CONTROL_DT)
+            state, text = step['state'], step['text'] or text
+            world.set_command(robot, step['v'], step['w'])
+            world.step(ticks)
+        elapsed = world.time - start
+        touched = world.contacts()
+        contacts += len(touched)
+        failures += state != case['expect']
+        straight = length / params['max_vel_x']
+        ratio = elapsed / straight if state == 'succeeded' and length > 0.3 else float('nan')
+        if not math.isnan(ratio):
+            ratios.append(ratio)
+        print(f"stress {case['name']:34s} {robot:8s} {state:10s} (expected {case['expect']}) "
+              f"{elapsed:5.1f} s, plan {length:4.2f} m, straight drive {straight:4.1f} s, "
+              f"ratio {ratio:.2f}, contacts {len(touched)}" + (f" ({text})" if text else ''))
+    print(f"stress: {len(ratios)} goals with a plan; time / straight drive at max_vel_x: max "
+          f"{max(ratios):.2f}, mean {statistics.mean(ratios):.2f}; contacts {contacts}; "
+          f"unexpected outcomes {failures}")
+    return 0 if contacts == 0 and failures == 0 else 1
+
+
+def _path_length(path):
+    return sum(math.dist(a, b) for a, b in zip(path, path[1:]))
+
+
+def bench_service(args):
+    """make_plan latency seen by a client while the whole mission runs."""
+    import rospy
+    from geometry_msgs.msg import PoseStamped
+    from nav_msgs.srv import GetPlan
+    env = dict(os.environ, ROS_MASTER_URI=f'http://127.0.0.1:{args.port}',
+               ROS_IP='127.0.0.1', ROS_HOSTNAME='127.0.0.1')
+    os.environ.update(env)
+    master = subprocess.Popen(['roscore', '-p', str(args.port)], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    launch = subprocess.Popen(
+        ['roslaunch', '--wait', 'leader_follower', 'mission.launch', f'world:={args.world}',
+         'record:=false', f'real_time_factor:={args.real_time_factor}',
+         'output_dir:=/tmp/bench_nav_service'],
+        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    times, empty, calls = [], 0, 0
+    try:
+        rospy.init_node('bench_nav_service', disable_signals=True)
+        services = {}
+        for robot in ('leader', 'follower'):
+            name = f'/{robot}/move_base/make_plan'
+            rospy.wait_for_service(name, 120.0)
+            services[robot] = rospy.ServiceProxy(name, GetPlan, persistent=True)
+        rng = random.Random(args.seed)
+        costmap = _nav.Costmap(os.path.join(REPO, 'maps', f'{args.world}.yaml'))
+        planner = _nav.OmplPlanner(costmap)
+        cells = reachable_cells(costmap, _nav.GridPlanner(costmap, planner.clearance))
+        wall_start = time.monotonic()
+        while launch.poll() is None and time.monotonic() - wall_start < args.service_limit:
+            robot = rng.choice(sorted(services))
+            goal = PoseStamped()
+            goal.header.frame_id = 'map'
+            goal.pose.position.x, goal.pose.position.y = costmap.cell_to_world(*rng.choice(cells))
+            goal.pose.orientation.w = 1.0
+            t0 = time.perf_counter()
+            try:
+                answer = services[robot](PoseStamped(), goal, 0.0)
+            except (rospy.ServiceException, rospy.ROSException):
+                break  # the mission ended and took move_base down
+            times.append(time.perf_counter() - t0)
+            calls += 1
+            empty += not answer.plan.poses
+            time.sleep(1.0 / args.service_rate)
+        wall = time.monotonic() - wall_start
+    finally:
+        for process in (launch, master):
+            if process.poll() is None:
+                process.terminate()
+                try:
+                    process.wait(30)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+    ms = 1000.0
+    print(f"make_plan from a client during the mission ({args.world}, real_time_factor "
+          f"{args.real_time_factor}, {wall:.0f} s wall): {calls} calls, median "
+          f"{statistics.median(times) * ms:.1f} ms, P95 {percentile(times, 95) * ms:.1f} ms, "
+          f"max {max(times) * ms:.1f} ms, {empty} empty plans")
+    return 0
+
+
+def print_header():
+    print("command: /usr/bin/python3 tools/bench_nav.py " + " ".join(sys.argv[1:]))
+    print(f"machine: {platform.node()} {cpu_model()}, {os.cpu_count()} cpus, Python "
+          f"{platform.python_version()}, {platform.platform()}, load average "
+          f"{os.getloadavg()[0]:.1f}")
+    commit = subprocess.run(['git', '-C', REPO, 'rev-parse', '--short', 'HEAD'],
+                            capture_output=True, text=True, check=False).stdout.strip()
+    print(f"commit: {commit or 'unknown'}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--map", default=os.path.join(REPO, "maps", "small_house.yaml"))
     parser.add_argument("--pairs", type=int, default=200)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--drives", type=int, default=20, help="pairs driven by the controller")
+    parser.add_argument("--stress", action="store_true", help="the stress cases only")
+    parser.add_argument("--service", action="store_true",
+                        help="make_plan latency during the whole mission only")
+    parser.add_argument("--world", default="small_house", help="--service: the mission's world")
+    parser.add_argument("--real_time_factor", type=float, default=5.0)
+    parser.add_argument("--port", type=int, default=11741, help="--service: ROS master port")
+    parser.add_argument("--service_rate", type=float, default=10.0, help="calls per wall second")
+    parser.add_argument("--service_limit", type=float, default=900.0, help="wall s at most")
     args = parser.parse_args()
+    print_header()
+    if args.stress:
+        return bench_stress(args)
+    if args.service:
+        return bench_service(args)
 
     costmap = _nav.Costmap(args.map)
     planner = _nav.OmplPlanner(costmap)
@@ -143,9 +314,6 @@ def main():
     ompl_times, grid_times, ratios, failures = bench_planners(costmap, planner, grid, pairs)
 
     ms = 1000.0
-    print("command: /usr/bin/python3 tools/bench_nav.py " + " ".join(sys.argv[1:]))
-    print(f"machine: {platform.node()} {platform.machine()} {platform.processor() or ''} "
-          f"{os.cpu_count()} cpus, Python {platform.python_version()}, {platform.platform()}")
     print(f"map: {os.path.relpath(args.map, REPO)}, clearance {planner.clearance:.3f} m, "
           f"{len(cells)} reachable cells, {len(pairs)} pairs (seed {args.seed}, >= 1 m apart)")
     print(f"OMPL   planning time: median {statistics.median(ompl_times) * ms:.1f} ms, "

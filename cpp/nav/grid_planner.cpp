@@ -19,12 +19,12 @@ double octile(int dx, int dy) {
 
 }  // namespace
 
-GridPlanner::GridPlanner(const Costmap& costmap, double clearance)
-    : costmap_(costmap), clearance_(clearance) {}
+GridPlanner::GridPlanner(const Costmap& costmap, double clearance, bool static_only)
+    : costmap_(costmap), clearance_(clearance), static_only_(static_only) {}
 
 bool GridPlanner::valid(int cx, int cy) const {
   return cx >= 0 && cy >= 0 && cx < costmap_.width() && cy < costmap_.height() &&
-         costmap_.distance(cx, cy) >= clearance_;
+         (static_only_ ? costmap_.staticDistance(cx, cy) : costmap_.distance(cx, cy)) >= clearance_;
 }
 
 Path GridPlanner::plan(const Point2D& start, const Point2D& goal) const {

@@ -15,11 +15,13 @@ Navigator::Navigator(Costmap* costmap, const PlannerParams& planner,
 
 std::string Navigator::start(const Pose2D& robot, const Pose2D& goal, double now) {
   const PlanResult result = planner_.plan({robot.x, robot.y}, {goal.x, goal.y});
-  if (!result.ok) {
+  if (!result.ok && !result.blocked_by_laser) {
     if (active()) cancel();
     state_ = NavState::kAborted;
     return result.error;
   }
+  // Blocked by laser obstacles only: keep the goal, stand still and replan until
+  // planner_patience, then recover (clear, rotate) and abort, as move_base does.
   goal_ = goal;
   plan_ = result.path;
   ++plan_version_;
@@ -29,6 +31,10 @@ std::string Navigator::start(const Pose2D& robot, const Pose2D& goal, double now
   best_goal_dist_ = std::hypot(goal.x - robot.x, goal.y - robot.y);
   resetWatchdogs(robot, now);
   last_plan_check_ = now;
+  if (!result.ok) {
+    plan_failing_since_ = now;
+    plan_error_ = result.error;
+  }
   return "";
 }
 
@@ -112,13 +118,30 @@ NavStep Navigator::update(const Pose2D& robot, double now, double dt) {
     costmap_->clearLaserObstacles({robot.x, robot.y}, params_.conservative_reset_dist);
     std::string error;
     if (!replan(robot, &error))
-      return finish(NavState::kAborted, "stuck after recovery: " + recovery_reason_ + "; " + error);
+      return finish(NavState::kAborted,
+                    "stuck after recovery: " + recovery_reason_ +
+                        (recovery_reason_.find(error) == std::string::npos ? "; " + error : ""));
     state_ = NavState::kFollowing;
     resetWatchdogs(robot, now);
     step.state = state_;
     return step;
   }
 
+  if (plan_.empty()) {
+    // No plan yet (laser obstacles block the way): wait for one, stopping meanwhile.
+    step.cmd = controller_.stop(dt);
+    const double period = params_.planner_frequency > 0.0 ? 1.0 / params_.planner_frequency : 1.0;
+    if (now - last_plan_check_ >= period) {
+      last_plan_check_ = now;
+      if (replan(robot, &plan_error_)) {
+        plan_failing_since_ = -1.0;
+        resetWatchdogs(robot, now);
+      }
+    }
+    if (plan_.empty() && now - plan_failing_since_ > params_.planner_patience)
+      return recover(robot, now, "no valid plan: " + plan_error_);
+    return step;
+  }
   const ControlOutput out = controller_.compute(robot, dt);
   if (out.status == ControlStatus::kReached) return finish(NavState::kSucceeded, "");
   const bool blocked = out.status == ControlStatus::kBlocked;

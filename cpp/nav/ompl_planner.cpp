@@ -124,6 +124,14 @@ bool OmplPlanner::segmentFree(const Point2D& a, const Point2D& b, double min_dis
   return true;
 }
 
+bool OmplPlanner::staticallyConnected(int start_index, int goal_index) {
+  if (costmap_.laserObstacleCount() == 0) return false;
+  if (static_labels_.empty())
+    static_labels_ = GridPlanner(costmap_, clearance_, true).componentLabels();
+  return static_labels_[start_index] >= 0 &&
+         static_labels_[start_index] == static_labels_[goal_index];
+}
+
 bool OmplPlanner::connector(const Point2D& p, double radius, Point2D* out) const {
   if (costmap_.distanceAt(p.x, p.y) >= clearance_) {
     *out = p;
@@ -215,8 +223,13 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   costmap_.worldToCell(start_c.x, start_c.y, &sx, &sy);
   costmap_.worldToCell(goal_c.x, goal_c.y, &gx, &gy);
   const std::vector<int>& labels = components();
-  if (labels[sy * costmap_.width() + sx] != labels[gy * costmap_.width() + gx])
-    return finish("no path: the goal is not reachable from the robot");
+  if (labels[sy * costmap_.width() + sx] != labels[gy * costmap_.width() + gx]) {
+    result.blocked_by_laser =
+        staticallyConnected(sy * costmap_.width() + sx, gy * costmap_.width() + gx);
+    return finish(result.blocked_by_laser
+                      ? "no path: laser obstacles (another robot?) block every way to the goal"
+                      : "no path: the goal is not reachable from the robot");
+  }
 
   Path best;
   if (segmentFree(start_c, goal_c, clearance_ - 1e-6)) {
@@ -224,6 +237,8 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   } else if (roadmapPath(start_c, goal_c, &best)) {
     result.from_roadmap = true;
   } else if (!rrtPath(start_c, goal_c, &best)) {
+    result.blocked_by_laser =
+        staticallyConnected(sy * costmap_.width() + sx, gy * costmap_.width() + gx);
     return finish("no path found within max_planning_time");
   }
   Path full;

@@ -7,6 +7,7 @@
 
 #include "leader_follower/core/occupancy_map.hpp"
 #include "leader_follower/nav/grid_planner.hpp"
+#include "leader_follower/nav/motion_check.hpp"
 #include "leader_follower/nav/navigator.hpp"
 #include "leader_follower/nav/unicycle.hpp"
 
@@ -228,6 +229,29 @@ PYBIND11_MODULE(_nav, m) {
              out["tracking_error"] = step.tracking_error;
              return out;
            });
+
+  py::class_<nav::MotionCheck>(m, "MotionCheck")
+      .def(py::init<const nav::Costmap&>(), py::arg("costmap"), py::keep_alive<1, 2>())
+      .def(
+          "filter",
+          [](const nav::MotionCheck& c, std::tuple<double, double, double> pose, double v, double w,
+             double horizon) {
+            auto [x, y, t] = pose;
+            std::string reason;
+            const nav::Twist out = c.filter({x, y, t}, {v, w}, horizon, &reason);
+            return py::make_tuple(out.v, out.w, reason);
+          },
+          py::arg("pose"), py::arg("v"), py::arg("w"), py::arg("horizon"),
+          "a cmd_vel_request as move_base forwards it: (v, w, reason)")
+      .def("turn_free",
+           [](const nav::MotionCheck& c, std::tuple<double, double, double> pose, double angle) {
+             auto [x, y, t] = pose;
+             return c.turnFree({x, y, t}, angle);
+           });
+
+  // Where the laser sits in base_footprint (the robot model), for feeding scans.
+  m.attr("LASER_OFFSET") =
+      py::make_tuple(leader_follower::world::kLaserOffsetX, leader_follower::world::kLaserOffsetY);
 
   m.def(
       "integrate_unicycle",

@@ -52,6 +52,11 @@ class Controller {
   // Forgets the last command (the robot is known to be at rest or at `v`).
   void resetVelocity(const Twist& current = {}) { last_ = current; }
   ControlOutput compute(const Pose2D& pose, double dt);
+  // Braking to a stop within the acceleration limits.
+  Twist stop(double dt) {
+    last_ = limit({0.0, 0.0}, dt);
+    return last_;
+  }
   // A turn on the spot at up to `w` within the limits; zero when it would collide.
   Twist rotate(const Pose2D& pose, double w, double dt);
   size_t progress() const { return progress_; }

@@ -59,6 +59,8 @@ class Costmap {
     const size_t i = index(cx, cy);
     return std::min(static_distance_[i], laser_distance_[i]);
   }
+  // The same for the static map alone (laser obstacles ignored).
+  float staticDistance(int cx, int cy) const { return static_distance_[index(cx, cy)]; }
   // Distance at a world point; 0 outside the map.
   float distanceAt(double x, double y) const;
   // The same for the static map alone (laser obstacles ignored).

@@ -12,7 +12,8 @@ namespace nav {
 // The benchmark compares against it and the tests use it as the reachability oracle.
 class GridPlanner {
  public:
-  GridPlanner(const Costmap& costmap, double clearance);
+  // static_only: the static map's obstacles alone (laser obstacles ignored).
+  GridPlanner(const Costmap& costmap, double clearance, bool static_only = false);
 
   // Cell-centre path from start to goal; empty when either is invalid or there is no path.
   Path plan(const Point2D& start, const Point2D& goal) const;
@@ -23,6 +24,7 @@ class GridPlanner {
  private:
   const Costmap& costmap_;
   double clearance_;
+  bool static_only_;
 };
 
 }  // namespace nav

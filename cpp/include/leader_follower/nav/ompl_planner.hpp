@@ -28,6 +28,9 @@ struct PlanResult {
   double time = 0.0;          // s of wall-clock planning time
   double length = 0.0;        // m
   bool from_roadmap = false;  // the roadmap's path was clear (else RRT-Connect planned)
+  // No path, but the static map alone has one: laser obstacles (another robot) block the way,
+  // which may clear again.
+  bool blocked_by_laser = false;
 };
 
 // Global planning with OMPL in R^2 (a differential drive turns in place, so the heading is
@@ -54,6 +57,8 @@ class OmplPlanner {
   // segment to p; false when there is none.
   bool connector(const Point2D& p, double radius, Point2D* out) const;
   bool segmentFree(const Point2D& a, const Point2D& b, double min_distance) const;
+  // Start and goal cells are connected on the static map alone (labels cached per map).
+  bool staticallyConnected(int start_index, int goal_index);
   const std::vector<int>& components();
   double pathCost(const Path& path) const;
   void buildRoadmap();
@@ -67,6 +72,7 @@ class OmplPlanner {
   std::unique_ptr<Ompl> ompl_;
   Roadmap roadmap_;
   std::vector<int> labels_;
+  std::vector<int> static_labels_;
   uint64_t labels_version_ = ~0ull;
 };
 
