@@ -56,7 +56,12 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseRos::onOdom, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseRos::onSimpleGoal, this);
   request_sub_ = nh_.subscribe("cmd_vel_request", 1, &MoveBaseRos::onVelocityRequest, this);
-  make_plan_srv_ = nh_.advertiseService("move_base/make_plan", &MoveBaseRos::onMakePlan, this);
+  ros::NodeHandle service_nh(nh_);
+  service_nh.setCallbackQueue(&service_queue_);
+  make_plan_srv_ =
+      service_nh.advertiseService("move_base/make_plan", &MoveBaseRos::onMakePlan, this);
+  service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
+  service_spinner_->start();
   control_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.controller_frequency),
                                    &MoveBaseRos::onControl, this);
   costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.costmap_publish_frequency),
@@ -68,6 +73,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
 }
 
 MoveBaseRos::~MoveBaseRos() {
+  service_spinner_->stop();
   if (serving_) stopRobot();
 }
 

@@ -7,6 +7,7 @@
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -65,6 +66,10 @@ class MoveBaseRos {
   ros::ServiceServer make_plan_srv_;
   ros::Timer control_timer_, costmap_timer_;
   std::unique_ptr<Server> server_;
+  // make_plan is served by its own thread, so that a client never waits behind the control
+  // cycle, the scans and the costmap publication in the node's queue.
+  ros::CallbackQueue service_queue_;
+  std::unique_ptr<ros::AsyncSpinner> service_spinner_;
 
   std::mutex mutex_;  // the costmap, the navigator and the goal state
   std::unique_ptr<Costmap> costmap_;
