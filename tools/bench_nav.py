@@ -231,6 +231,7 @@ def bench_service(args):
          'output_dir:=/tmp/bench_nav_service'],
         env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     times, empty, calls = [], 0, 0
+    trivial = []  # goals outside the map: the same path through the node, no planning
     try:
         rospy.init_node('bench_nav_service', disable_signals=True)
         services = {}
@@ -249,15 +250,23 @@ def bench_service(args):
             goal.header.frame_id = 'map'
             goal.pose.position.x, goal.pose.position.y = costmap.cell_to_world(*rng.choice(cells))
             goal.pose.orientation.w = 1.0
-            t0 = time.perf_counter()
+            outside = PoseStamped()
+            outside.header.frame_id = 'map'
+            outside.pose.position.x = outside.pose.position.y = 1e3
+            outside.pose.orientation.w = 1.0
             try:
+                t0 = time.perf_counter()
                 answer = services[robot](PoseStamped(), goal, 0.0)
+                times.append(time.perf_counter() - t0)
+                time.sleep(0.5 / args.service_rate)
+                t0 = time.perf_counter()
+                services[robot](PoseStamped(), outside, 0.0)
+                trivial.append(time.perf_counter() - t0)
             except (rospy.ServiceException, rospy.ROSException):
                 break  # the mission ended and took move_base down
-            times.append(time.perf_counter() - t0)
             calls += 1
             empty += not answer.plan.poses
-            time.sleep(1.0 / args.service_rate)
+            time.sleep(0.5 / args.service_rate)
         wall = time.monotonic() - wall_start
     finally:
         for process in (launch, master):
@@ -271,7 +280,9 @@ def bench_service(args):
     print(f"make_plan from a client during the mission ({args.world}, real_time_factor "
           f"{args.real_time_factor}, {wall:.0f} s wall): {calls} calls, median "
           f"{statistics.median(times) * ms:.1f} ms, P95 {percentile(times, 95) * ms:.1f} ms, "
-          f"max {max(times) * ms:.1f} ms, {empty} empty plans")
+          f"max {max(times) * ms:.1f} ms, {empty} empty plans; the same calls with a goal "
+          f"outside the map (answered before any planning): median "
+          f"{statistics.median(trivial) * ms:.1f} ms, P95 {percentile(trivial, 95) * ms:.1f} ms")
     return 0
 
 
