@@ -124,12 +124,10 @@ bool OmplPlanner::segmentFree(const Point2D& a, const Point2D& b, double min_dis
   return true;
 }
 
-bool OmplPlanner::staticallyConnected(int start_index, int goal_index) {
-  if (costmap_.laserObstacleCount() == 0) return false;
+const std::vector<int>& OmplPlanner::staticComponents() {
   if (static_labels_.empty())
     static_labels_ = GridPlanner(costmap_, clearance_, true).componentLabels();
-  return static_labels_[start_index] >= 0 &&
-         static_labels_[start_index] == static_labels_[goal_index];
+  return static_labels_;
 }
 
 bool OmplPlanner::connector(const Point2D& p, double radius, Point2D* out) const {
@@ -222,24 +220,27 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   int sx = 0, sy = 0, gx = 0, gy = 0;
   costmap_.worldToCell(start_c.x, start_c.y, &sx, &sy);
   costmap_.worldToCell(goal_c.x, goal_c.y, &gx, &gy);
-  const std::vector<int>& labels = components();
-  if (labels[sy * costmap_.width() + sx] != labels[gy * costmap_.width() + gx]) {
-    result.blocked_by_laser =
-        staticallyConnected(sy * costmap_.width() + sx, gy * costmap_.width() + gx);
-    return finish(result.blocked_by_laser
-                      ? "no path: laser obstacles (another robot?) block every way to the goal"
-                      : "no path: the goal is not reachable from the robot");
-  }
+  const int start_index = sy * costmap_.width() + sx, goal_index = gy * costmap_.width() + gx;
+  // The static map's components are labelled once; the live ones (laser obstacles included)
+  // only when the roadmap finds no way, since every scan may change them.
+  const std::vector<int>& fixed = staticComponents();
+  if (fixed[start_index] != fixed[goal_index])
+    return finish("no path: the goal is not reachable from the robot");
 
   Path best;
   if (segmentFree(start_c, goal_c, clearance_ - 1e-6)) {
     best = {start_c, goal_c};
   } else if (roadmapPath(start_c, goal_c, &best)) {
     result.from_roadmap = true;
-  } else if (!rrtPath(start_c, goal_c, &best)) {
-    result.blocked_by_laser =
-        staticallyConnected(sy * costmap_.width() + sx, gy * costmap_.width() + gx);
-    return finish("no path found within max_planning_time");
+  } else {
+    const std::vector<int>& live = components();
+    result.blocked_by_laser = live[start_index] != live[goal_index];
+    if (result.blocked_by_laser)
+      return finish("no path: laser obstacles (another robot?) block every way to the goal");
+    if (!rrtPath(start_c, goal_c, &best)) {
+      result.blocked_by_laser = costmap_.laserObstacleCount() > 0;
+      return finish("no path found within max_planning_time");
+    }
   }
   Path full;
   if (std::hypot(start_c.x - start.x, start_c.y - start.y) > 1e-9) full.push_back(start);

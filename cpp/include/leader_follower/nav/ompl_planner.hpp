@@ -57,8 +57,8 @@ class OmplPlanner {
   // segment to p; false when there is none.
   bool connector(const Point2D& p, double radius, Point2D* out) const;
   bool segmentFree(const Point2D& a, const Point2D& b, double min_distance) const;
-  // Start and goal cells are connected on the static map alone (labels cached per map).
-  bool staticallyConnected(int start_index, int goal_index);
+  // Connected components of the static map alone (labelled once).
+  const std::vector<int>& staticComponents();
   const std::vector<int>& components();
   double pathCost(const Path& path) const;
   void buildRoadmap();
