@@ -124,6 +124,12 @@ bool OmplPlanner::segmentFree(const Point2D& a, const Point2D& b, double min_dis
   return true;
 }
 
+const std::vector<int>& OmplPlanner::staticComponents() {
+  if (static_labels_.empty())
+    static_labels_ = GridPlanner(costmap_, clearance_, true).componentLabels();
+  return static_labels_;
+}
+
 bool OmplPlanner::connector(const Point2D& p, double radius, Point2D* out) const {
   if (costmap_.distanceAt(p.x, p.y) >= clearance_) {
     *out = p;
@@ -199,7 +205,7 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   int cx = 0, cy = 0;
   if (!costmap_.worldToCell(goal.x, goal.y, &cx, &cy)) return finish("goal is outside the map");
   if (costmap_.distance(cx, cy) <= costmap_.inscribedRadius())
-    return finish(costmap_.isUnknown(cx, cy) && costmap_.params().unknown_is_obstacle
+    return finish(costmap_.isUnknown(cx, cy) && costmap_.params().track_unknown_space
                       ? "goal is in unknown space"
                       : "goal is in an obstacle");
   if (!costmap_.worldToCell(start.x, start.y, &cx, &cy)) return finish("start is outside the map");
@@ -214,8 +220,11 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   int sx = 0, sy = 0, gx = 0, gy = 0;
   costmap_.worldToCell(start_c.x, start_c.y, &sx, &sy);
   costmap_.worldToCell(goal_c.x, goal_c.y, &gx, &gy);
-  const std::vector<int>& labels = components();
-  if (labels[sy * costmap_.width() + sx] != labels[gy * costmap_.width() + gx])
+  const int start_index = sy * costmap_.width() + sx, goal_index = gy * costmap_.width() + gx;
+  // The static map's components are labelled once; the live ones (laser obstacles included)
+  // only when the roadmap finds no way, since every scan may change them.
+  const std::vector<int>& fixed = staticComponents();
+  if (fixed[start_index] != fixed[goal_index])
     return finish("no path: the goal is not reachable from the robot");
 
   Path best;
@@ -223,8 +232,15 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
     best = {start_c, goal_c};
   } else if (roadmapPath(start_c, goal_c, &best)) {
     result.from_roadmap = true;
-  } else if (!rrtPath(start_c, goal_c, &best)) {
-    return finish("no path found within max_planning_time");
+  } else {
+    const std::vector<int>& live = components();
+    result.blocked_by_laser = live[start_index] != live[goal_index];
+    if (result.blocked_by_laser)
+      return finish("no path: laser obstacles (another robot?) block every way to the goal");
+    if (!rrtPath(start_c, goal_c, &best)) {
+      result.blocked_by_laser = costmap_.laserObstacleCount() > 0;
+      return finish("no path found within max_planning_time");
+    }
   }
   Path full;
   if (std::hypot(start_c.x - start.x, start_c.y - start.y) > 1e-9) full.push_back(start);

@@ -7,6 +7,7 @@
 
 #include "leader_follower/core/occupancy_map.hpp"
 #include "leader_follower/nav/grid_planner.hpp"
+#include "leader_follower/nav/motion_check.hpp"
 #include "leader_follower/nav/navigator.hpp"
 #include "leader_follower/nav/unicycle.hpp"
 
@@ -41,8 +42,9 @@ nav::CostmapParams costmapParams(const py::kwargs& kwargs) {
                         {"cost_scaling_factor", &P::cost_scaling_factor},
                         {"obstacle_range", &P::obstacle_range},
                         {"raytrace_range", &P::raytrace_range},
-                        {"footprint_padding", &P::footprint_padding}},
-                       {{"unknown_is_obstacle", &P::unknown_is_obstacle}});
+                        {"footprint_padding", &P::footprint_padding},
+                        {"scan_padding", &P::scan_padding}},
+                       {{"track_unknown_space", &P::track_unknown_space}});
 }
 
 nav::PlannerParams plannerParams(const py::kwargs& kwargs) {
@@ -72,6 +74,7 @@ nav::PlannerParams plannerParams(const py::kwargs& kwargs) {
 nav::ControllerParams controllerParams(const py::kwargs& kwargs) {
   using P = nav::ControllerParams;
   return fromKwargs<P>(kwargs, {{"max_vel_x", &P::max_vel_x},
+                                {"min_vel_x", &P::min_vel_x},
                                 {"max_vel_theta", &P::max_vel_theta},
                                 {"min_in_place_vel_theta", &P::min_in_place_vel_theta},
                                 {"acc_lim_x", &P::acc_lim_x},
@@ -226,6 +229,29 @@ PYBIND11_MODULE(_nav, m) {
              out["tracking_error"] = step.tracking_error;
              return out;
            });
+
+  py::class_<nav::MotionCheck>(m, "MotionCheck")
+      .def(py::init<const nav::Costmap&>(), py::arg("costmap"), py::keep_alive<1, 2>())
+      .def(
+          "filter",
+          [](const nav::MotionCheck& c, std::tuple<double, double, double> pose, double v, double w,
+             double horizon) {
+            auto [x, y, t] = pose;
+            std::string reason;
+            const nav::Twist out = c.filter({x, y, t}, {v, w}, horizon, &reason);
+            return py::make_tuple(out.v, out.w, reason);
+          },
+          py::arg("pose"), py::arg("v"), py::arg("w"), py::arg("horizon"),
+          "a cmd_vel_request as move_base forwards it: (v, w, reason)")
+      .def("turn_free",
+           [](const nav::MotionCheck& c, std::tuple<double, double, double> pose, double angle) {
+             auto [x, y, t] = pose;
+             return c.turnFree({x, y, t}, angle);
+           });
+
+  // Where the laser sits in base_footprint (the robot model), for feeding scans.
+  m.attr("LASER_OFFSET") =
+      py::make_tuple(leader_follower::world::kLaserOffsetX, leader_follower::world::kLaserOffsetY);
 
   m.def(
       "integrate_unicycle",
