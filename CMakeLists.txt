@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 # The C++ components under cpp/. A developer working on one area may build a subset with
 # -DLF_ONLY_COMPONENTS="core;world"; the test command always builds all of them.
-set(LF_COMPONENTS core world vision nav)
+set(LF_COMPONENTS core world vision nav localization)
 set(LF_ONLY_COMPONENTS "" CACHE STRING "Build only these C++ components (empty: all)")
 if(LF_ONLY_COMPONENTS)
   set(LF_COMPONENTS ${LF_ONLY_COMPONENTS})

@@ -1,0 +1,140 @@
+#include "leader_follower/localization/laser_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace leader_follower {
+namespace localization {
+namespace {
+
+// A pose in the grid's own frame (origin at cell (0, 0)'s corner, axes along the grid).
+Pose2D toGridFrame(const OccupancyMap& map, const Pose2D& pose) {
+  return relativePose({map.origin_x, map.origin_y, map.origin_yaw}, pose);
+}
+
+}  // namespace
+
+LaserModelType laserModelTypeFromName(const std::string& name) {
+  if (name == "likelihood_field") return LaserModelType::kLikelihoodField;
+  if (name == "beam") return LaserModelType::kBeam;
+  throw std::invalid_argument("laser_model_type = '" + name +
+                              "': must be likelihood_field or beam");
+}
+
+LaserModel::LaserModel(const OccupancyMap& map, const LaserModelParams& params)
+    : params_(params), map_(map), field_(map, params.likelihood_max_dist) {
+  const double denominator = 2.0 * params.sigma_hit * params.sigma_hit;
+  hit_likelihood_.resize(field_.data().size());
+  for (size_t i = 0; i < hit_likelihood_.size(); ++i) {
+    const double d = field_.data()[i];
+    hit_likelihood_[i] = static_cast<float>(params.z_hit * std::exp(-d * d / denominator));
+  }
+  const double d = params.likelihood_max_dist;
+  hit_likelihood_outside_ = params.z_hit * std::exp(-d * d / denominator);
+}
+
+std::vector<LaserModel::Beam> LaserModel::selectBeams(const LaserScan& scan,
+                                                      double* max_range) const {
+  *max_range = params_.max_range > 0.0 ? params_.max_range : scan.range_max;
+  const double min_range = std::max(params_.min_range, static_cast<double>(scan.range_min));
+  std::vector<Beam> beams;
+  const int count = static_cast<int>(scan.ranges.size());
+  if (count == 0 || params_.max_beams < 1) return beams;
+  const int step =
+      params_.max_beams < 2 ? count : std::max(1, (count - 1) / (params_.max_beams - 1));
+  for (int i = 0; i < count; i += step) {
+    double range = scan.ranges[i];
+    if (std::isnan(range)) continue;
+    if (range <= min_range) range = *max_range;  // amcl reads too-short returns as max range
+    beams.push_back({std::min(range, *max_range), scan.angle_min + i * scan.angle_increment});
+  }
+  return beams;
+}
+
+double LaserModel::weigh(const LaserScan& scan, const Pose2D& laser_pose,
+                         ParticleSet* particles) const {
+  double max_range = 0.0;
+  const std::vector<Beam> beams = selectBeams(scan, &max_range);
+  if (params_.type == LaserModelType::kBeam)
+    return weighBeam(beams, max_range, laser_pose, particles);
+  return weighLikelihoodField(beams, max_range, laser_pose, particles);
+}
+
+double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double max_range,
+                                        const Pose2D& laser_pose, ParticleSet* particles) const {
+  // Beam end points in the laser frame; returns at max range carry no end point.
+  std::vector<double> bx, by;
+  for (const Beam& beam : beams) {
+    if (beam.range >= max_range) continue;
+    bx.push_back(beam.range * std::cos(beam.angle));
+    by.push_back(beam.range * std::sin(beam.angle));
+  }
+  const size_t n = bx.size();
+  const double random_term = params_.z_rand / max_range;
+  const double inv_res = 1.0 / map_.resolution;
+  const int width = map_.width, height = map_.height;
+  const float* hit = hit_likelihood_.data();
+  const double outside = hit_likelihood_outside_ + random_term;
+  double total = 0.0;
+  for (Particle& particle : *particles) {
+    const Pose2D laser = toGridFrame(map_, composePose(particle.pose, laser_pose));
+    const double c = std::cos(laser.theta), s = std::sin(laser.theta);
+    double p = 1.0;
+    for (size_t i = 0; i < n; ++i) {
+      const double gx = (laser.x + c * bx[i] - s * by[i]) * inv_res;
+      const double gy = (laser.y + s * bx[i] + c * by[i]) * inv_res;
+      const int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
+      const double pz = (cx >= 0 && cy >= 0 && cx < width && cy < height)
+                            ? hit[static_cast<size_t>(cy) * width + cx] + random_term
+                            : outside;
+      p += pz * pz * pz;
+    }
+    particle.weight *= p;
+    total += particle.weight;
+  }
+  return total;
+}
+
+double LaserModel::castRay(double x, double y, double angle, double max_range) const {
+  // x, y in the grid frame; steps of a fraction of a cell until an occupied or unknown
+  // cell, the grid's edge or max_range.
+  const double step = 0.5 * map_.resolution;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (double r = 0.0; r < max_range; r += step) {
+    const int cx = static_cast<int>(std::floor((x + r * c) / map_.resolution));
+    const int cy = static_cast<int>(std::floor((y + r * s) / map_.resolution));
+    if (!map_.inBounds(cx, cy)) return max_range;
+    const int8_t cell = map_.at(cx, cy);
+    if (cell < 0 || cell > 50) return r;
+  }
+  return max_range;
+}
+
+double LaserModel::weighBeam(const std::vector<Beam>& beams, double max_range,
+                             const Pose2D& laser_pose, ParticleSet* particles) const {
+  const double denominator = 2.0 * params_.sigma_hit * params_.sigma_hit;
+  double total = 0.0;
+  for (Particle& particle : *particles) {
+    const Pose2D laser = toGridFrame(map_, composePose(particle.pose, laser_pose));
+    double p = 1.0;
+    for (const Beam& beam : beams) {
+      const double expected = castRay(laser.x, laser.y, laser.theta + beam.angle, max_range);
+      const double z = beam.range - expected;
+      double pz = params_.z_hit * std::exp(-z * z / denominator);
+      if (z < 0.0)
+        pz += params_.z_short * params_.lambda_short * std::exp(-params_.lambda_short * beam.range);
+      if (beam.range >= max_range)
+        pz += params_.z_max;
+      else
+        pz += params_.z_rand / max_range;
+      p += pz * pz * pz;
+    }
+    particle.weight *= p;
+    total += particle.weight;
+  }
+  return total;
+}
+
+}  // namespace localization
+}  // namespace leader_follower

@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "leader_follower/localization/laser_model.hpp"
+#include "leader_follower/localization/likelihood_field.hpp"
+#include "test_maps.hpp"
+
+namespace loc = leader_follower::localization;
+using leader_follower::OccupancyMap;
+using leader_follower::Pose2D;
+
+TEST(DistanceField, EuclideanDistanceToTheNearestOccupiedCellCapped) {
+  OccupancyMap map;
+  map.width = 40;
+  map.height = 30;
+  map.resolution = 0.1;
+  map.data.assign(40 * 30, OccupancyMap::kFree);
+  map.data[10 * 40 + 5] = OccupancyMap::kOccupied;
+  map.data[25 * 40 + 30] = OccupancyMap::kOccupied;
+  map.data[0] = OccupancyMap::kUnknown;  // unknown is not an obstacle
+  const loc::DistanceField field(map, 1.5);
+  for (int cy = 0; cy < 30; ++cy)
+    for (int cx = 0; cx < 40; ++cx) {
+      const double d = std::min(std::hypot(cx - 5, cy - 10), std::hypot(cx - 30, cy - 25)) * 0.1;
+      ASSERT_NEAR(field.atCell(cx, cy), std::min(d, 1.5), 1e-5) << cx << "," << cy;
+    }
+  EXPECT_DOUBLE_EQ(field.at(-5.0, 0.0), 1.5);  // off the grid
+  EXPECT_NEAR(field.at(0.55, 1.05), 0.0, 1e-9);
+}
+
+TEST(DistanceField, MapWithoutObstaclesIsMaxDistanceEverywhere) {
+  OccupancyMap map;
+  map.width = 7;
+  map.height = 5;
+  map.resolution = 0.05;
+  map.data.assign(35, OccupancyMap::kFree);
+  const loc::DistanceField field(map, 2.0);
+  for (float d : field.data()) EXPECT_FLOAT_EQ(d, 2.0f);
+}
+
+TEST(LaserModel, TrueScanWeighsMoreThanOffsetPoses) {
+  const OccupancyMap map = loc::test::roomMap();
+  for (loc::LaserModelType type :
+       {loc::LaserModelType::kLikelihoodField, loc::LaserModelType::kBeam}) {
+    loc::LaserModelParams params;
+    params.type = type;
+    params.max_beams = 60;
+    const loc::LaserModel model(map, params);
+    const Pose2D truth{1.0, 0.5, 0.3};
+    const loc::LaserScan scan = loc::test::castScan(map, truth, 360);
+    loc::ParticleSet particles = {
+        {truth, 1.0}, {{1.2, 0.5, 0.3}, 1.0}, {{1.0, 0.5, 0.5}, 1.0}, {{4.0, -1.0, 0.3}, 1.0}};
+    const double total = model.weigh(scan, Pose2D(), &particles);
+    EXPECT_NEAR(
+        total,
+        particles[0].weight + particles[1].weight + particles[2].weight + particles[3].weight,
+        1e-9);
+    for (size_t i = 1; i < particles.size(); ++i)
+      EXPECT_GT(particles[0].weight, particles[i].weight) << "particle " << i;
+    // amcl's combination: 1 + sum pz^3, at most 1 + beams * (z_hit + z_rand / max_range)^3.
+    EXPECT_GT(particles[0].weight, 1.0);
+    EXPECT_LT(particles[0].weight, 1.0 + 61.0);
+  }
+}
+
+TEST(LaserModel, ModelTypeNames) {
+  EXPECT_EQ(loc::laserModelTypeFromName("likelihood_field"), loc::LaserModelType::kLikelihoodField);
+  EXPECT_EQ(loc::laserModelTypeFromName("beam"), loc::LaserModelType::kBeam);
+  EXPECT_THROW(loc::laserModelTypeFromName("likelihood_field_prob"), std::invalid_argument);
+}
