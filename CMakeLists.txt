@@ -86,6 +86,8 @@ install(DIRECTORY cpp/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(FILES cpp/world/nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/world)
 install(FILES cpp/vision/nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/vision)
 install(FILES cpp/nav/nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/nav)
+install(FILES cpp/localization/nodelets.xml
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/localization)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

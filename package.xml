@@ -63,5 +63,6 @@
     <nodelet plugin="${prefix}/cpp/world/nodelets.xml"/>
     <nodelet plugin="${prefix}/cpp/vision/nodelets.xml"/>
     <nodelet plugin="${prefix}/cpp/nav/nodelets.xml"/>
+    <nodelet plugin="${prefix}/cpp/localization/nodelets.xml"/>
   </export>
 </package>

@@ -17,5 +17,8 @@ publish_rate: 50.0
 # Default 0.0 m and 0.0 rad.
 localization_noise_xy: 0.0
 localization_noise_yaw: 0.0
+# Publish map -> <robot>_tf/odom from ground truth (plus the noise above). false when a
+# localization node (amcl, launch/localization.launch) publishes it. Default true.
+publish_map_to_odom: true
 # Start paused (step with /world/step, run with /world/unpause). Default false.
 paused: false

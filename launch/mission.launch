@@ -1,5 +1,6 @@
 <launch>
-  <!-- The whole mission, headless: simulator and map, the follower's camera and ArUco
+  <!-- The whole mission, headless: simulator and map, each robot's localization (amcl by
+       default), the follower's camera and ArUco
        detector, both navigation servers, the marker spawner, the leader's tour, the
        fiducial broadcaster, the follower and the evaluator. The launch ends when the
        evaluator does: the mission ended and the follower stopped (outcome "completed"),
@@ -16,6 +17,9 @@
   <arg name="camera_rate" default="30.0"/>     <!-- Hz, sim time -->
   <arg name="following_distance" default="0.8"/>
   <arg name="heading_source" default="marker"/>
+  <!-- amcl: each robot localizes with its laser; ground_truth: the simulator publishes
+       map -> odom exactly -->
+  <arg name="localization" default="amcl"/>
   <arg name="bag_camera_rate" default="2.0"/>   <!-- Hz of the camera images in the bag -->
   <!-- false keeps the evaluator (and so the launch) up after the run, for rostests -->
   <arg name="exit_when_done" default="true"/>
@@ -25,6 +29,20 @@
   <include file="$(find leader_follower)/launch/world.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="publish_map_to_odom" value="$(eval localization == 'ground_truth')"/>
+  </include>
+
+  <include file="$(find leader_follower)/launch/localization.launch">
+    <arg name="robot" value="leader"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="localization" value="$(arg localization)"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+  <include file="$(find leader_follower)/launch/localization.launch">
+    <arg name="robot" value="follower"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="localization" value="$(arg localization)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
 

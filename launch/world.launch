@@ -6,6 +6,8 @@
   <arg name="seed" default="0"/>
   <arg name="paused" default="false"/>
   <arg name="nodelet" default="false"/>
+  <!-- false when a localization node publishes map -> odom (launch/localization.launch) -->
+  <arg name="publish_map_to_odom" default="true"/>
   <!-- The navigation map for map_server; by default maps/<world>.yaml for a named world. -->
   <arg name="map" default="$(eval '' if world.endswith('.yaml') else find('leader_follower') + '/maps/' + world + '.yaml')"/>
 
@@ -19,6 +21,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="paused" value="$(arg paused)"/>
+    <param name="publish_map_to_odom" value="$(arg publish_map_to_odom)"/>
   </node>
 
   <group if="$(arg nodelet)">
@@ -31,6 +34,8 @@
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="paused" value="$(arg paused)"/>
+      <param name="publish_map_to_odom" value="$(arg publish_map_to_odom)"/>
+    <param name="publish_map_to_odom" value="$(arg publish_map_to_odom)"/>
     </node>
   </group>
 

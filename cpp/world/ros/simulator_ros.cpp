@@ -39,6 +39,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   const double publish_rate = nonNegativeParam(pnh, "publish_rate", 50.0);
   localization_noise_xy_ = nonNegativeParam(pnh, "localization_noise_xy", 0.0);
   localization_noise_yaw_ = nonNegativeParam(pnh, "localization_noise_yaw", 0.0);
+  pnh.param("publish_map_to_odom", publish_map_to_odom_, true);
   bool start_paused = false;
   pnh.param("paused", start_paused, false);
   paused_ = start_paused;
@@ -175,11 +176,13 @@ void SimulatorRos::publishTick() {
     const std::string& name = world_->robotName(i);
     const std::string odom_frame = robotFrame(name, "odom");
     const std::string base_frame = robotFrame(name, "base_footprint");
-    Pose2D map_to_odom = world_->mapToOdom(i);
-    map_to_odom.x += localization_rng_.gaussian(localization_noise_xy_);
-    map_to_odom.y += localization_rng_.gaussian(localization_noise_xy_);
-    map_to_odom.theta += localization_rng_.gaussian(localization_noise_yaw_);
-    transforms.push_back(toTransform(map_to_odom, "map", odom_frame, stamp));
+    if (publish_map_to_odom_) {
+      Pose2D map_to_odom = world_->mapToOdom(i);
+      map_to_odom.x += localization_rng_.gaussian(localization_noise_xy_);
+      map_to_odom.y += localization_rng_.gaussian(localization_noise_xy_);
+      map_to_odom.theta += localization_rng_.gaussian(localization_noise_yaw_);
+      transforms.push_back(toTransform(map_to_odom, "map", odom_frame, stamp));
+    }
     transforms.push_back(toTransform(world_->odometry(i), odom_frame, base_frame, stamp));
     const Twist2D velocity = world_->velocity(i);
     robots_[i].odom.publish(

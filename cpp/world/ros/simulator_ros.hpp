@@ -62,6 +62,7 @@ class SimulatorRos {
   double real_time_factor_ = 1.0;
   int publish_period_ticks_ = 2;
   double localization_noise_xy_ = 0.0;
+  bool publish_map_to_odom_ = true;  // false when a localization node (amcl) publishes it
   double localization_noise_yaw_ = 0.0;
   Rng localization_rng_;
 

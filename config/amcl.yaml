@@ -1,0 +1,82 @@
+# amcl parameters (private, ~name), one robot each (launch/localization.launch). Names and
+# meanings as in ROS amcl; "amcl default" is ROS amcl's own default, used when a key is
+# absent. Values here start from the TurtleBot3 navigation package's amcl.launch and are
+# tuned for the simulated Waffle (docs/localization.md has the figures). A value of the
+# wrong type or out of range stops the node with a message naming the parameter and value.
+
+# --- filter ---
+# Particle count bounds of KLD-sampling. amcl defaults 100 and 5000.
+min_particles: 500
+max_particles: 3000
+# KLD-sampling: maximum error between the true and the estimated distribution, and the
+# upper standard normal quantile (the quantile itself, as amcl reads it). amcl defaults 0.01
+# and 0.99.
+kld_err: 0.02
+kld_z: 0.99
+# Odometry translation (m, along odom x or y) or rotation (rad) before a filter update.
+# amcl defaults 0.2 m and pi/6 rad.
+update_min_d: 0.1
+update_min_a: 0.1
+# Filter updates between resamplings. amcl default 2.
+resample_interval: 1
+# Decay rates of the slow and fast averages of the measurement likelihood; random particles
+# are added when the fast one drops below the slow one (augmented MCL; e.g. 0.001 and 0.1).
+# 0 and 0: off (amcl default). A kidnapped robot is found with global_localization.
+recovery_alpha_slow: 0.0
+recovery_alpha_fast: 0.0
+# Seconds the published map -> odom is post-dated by (tf lookups up to this long after the
+# last scan succeed; the laser runs at 5 Hz). amcl default 0.1 s.
+transform_tolerance: 0.5
+# Publish map -> odom on tf. amcl default true.
+tf_broadcast: true
+# Seed of the filter's random draws (an addition: amcl seeds from the clock). Default 0.
+seed: 0
+
+# --- initial pose ---
+# initial_pose_x, initial_pose_y (m) and initial_pose_a (rad) in the global frame; when none
+# is set, the robot's start pose in world_file (the world the simulator runs, set by
+# localization.launch). amcl default 0, 0, 0.
+# Variances of the initial Gaussian, m^2 and rad^2: the start pose is known to ~0.1 m and
+# ~0.1 rad. amcl defaults 0.25, 0.25 and (pi/12)^2.
+initial_cov_xx: 0.01
+initial_cov_yy: 0.01
+initial_cov_aa: 0.01
+
+# --- laser model ---
+# likelihood_field (Probabilistic Robotics table 6.3) or beam (table 6.1). amcl default
+# likelihood_field.
+laser_model_type: likelihood_field
+# Beams used per scan, evenly spaced over the scan's 360. amcl default 30.
+laser_max_beams: 60
+# Range limits in m; -1 uses the scan's range_min and range_max. amcl defaults -1.
+laser_min_range: -1.0
+laser_max_range: -1.0
+# Mixture weights of the hit and random parts (and, beam model only, short and max).
+# amcl defaults 0.95, 0.05, 0.1, 0.05.
+laser_z_hit: 0.5
+laser_z_rand: 0.5
+laser_z_short: 0.05
+laser_z_max: 0.05
+# Standard deviation of the hit part, m (LDS-01 noise 0.01 m plus the map's 0.05 m cells).
+# amcl default 0.2.
+laser_sigma_hit: 0.05
+# Beam model: rate of the short part, 1/m. amcl default 0.1.
+laser_lambda_short: 0.1
+# Likelihood field: distances to obstacles are computed up to this far, m. amcl default 2.0.
+laser_likelihood_max_dist: 2.0
+
+# --- odometry model ---
+# diff (differential drive, sample_motion_model_odometry), the only one here. amcl default diff.
+odom_model_type: diff
+# Noise of the motion model (variances per unit squared): alpha1 rotation from rotation,
+# alpha2 rotation from translation, alpha3 translation from translation, alpha4 translation
+# from rotation. amcl defaults 0.2 each.
+odom_alpha1: 0.02
+odom_alpha2: 0.02
+odom_alpha3: 0.02
+odom_alpha4: 0.02
+
+# --- frames ---
+# Set per robot by localization.launch: odom_frame_id <robot>_tf/odom, base_frame_id
+# <robot>_tf/base_footprint. amcl defaults odom and base_link.
+global_frame_id: map
