@@ -130,9 +130,11 @@ RobotConfig parseRobot(const StrictYaml& y, const YAML::Node& node, const std::s
     const std::string noise_path = StrictYaml::join(path, "odometry_noise");
     const YAML::Node noise = node["odometry_noise"];
     y.expectMap(noise, noise_path, {"translation", "rotation"});
-    robot.odometry_noise.translation = y.number(noise, noise_path, "translation", 0.0);
+    robot.odometry_noise.translation =
+        y.number(noise, noise_path, "translation", robot.odometry_noise.translation);
     y.atLeast(noise, noise_path, "translation", robot.odometry_noise.translation, 0.0);
-    robot.odometry_noise.rotation = y.number(noise, noise_path, "rotation", 0.0);
+    robot.odometry_noise.rotation =
+        y.number(noise, noise_path, "rotation", robot.odometry_noise.rotation);
     y.atLeast(noise, noise_path, "rotation", robot.odometry_noise.rotation, 0.0);
   }
   return robot;

@@ -7,7 +7,8 @@ import pytest
 from leader_follower import _world
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-QUICK_TEST = os.path.join(ROOT, 'config', 'worlds', 'quick_test.yaml')
+# The quick-test room with its noise models off (tests compare with exact values).
+QUICK_TEST = os.path.join(ROOT, 'test', 'fixtures', 'worlds', 'quick_test_exact.yaml')
 SMALL_HOUSE = os.path.join(ROOT, 'config', 'worlds', 'small_house.yaml')
 FIXTURES = os.path.join(ROOT, 'test', 'fixtures', 'worlds')
 

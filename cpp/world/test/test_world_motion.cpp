@@ -10,7 +10,9 @@ namespace lfw = leader_follower::world;
 
 namespace {
 
-const std::string kQuickTest = std::string(LF_SOURCE_DIR) + "/config/worlds/quick_test.yaml";
+// The quick-test room with its noise models off: these tests compare with exact values.
+const std::string kQuickTest =
+    std::string(LF_SOURCE_DIR) + "/test/fixtures/worlds/quick_test_exact.yaml";
 constexpr size_t kLeader = 0;
 constexpr size_t kFollower = 1;
 

@@ -17,7 +17,8 @@ struct LaserConfig {
   double range_min = 0.12;         // m
   double range_max = 3.5;          // m
   double rate = 5.0;               // Hz
-  double noise_sd = 0.0;           // m, Gaussian range noise (0 = off)
+  double noise_sd = 0.01;          // m, Gaussian range noise (0 = off); the LDS-01's, see
+                                   // config/worlds/README.md
 };
 
 // Information for the camera component; the simulator only validates it.
@@ -37,10 +38,12 @@ struct RobotLimits {
   double max_wheel_speed = 0.0;           // m/s per wheel, 0 = no wheel clamp
 };
 
-// Odometry drift: Gaussian noise on each tick's motion increment (0 = exact odometry).
+// Odometry drift: each robot's odometry scales its translation and rotation by 1 + e, e
+// drawn once per robot from a Gaussian of these standard deviations (0 = exact odometry).
+// The defaults are a Waffle's systematic errors (config/worlds/README.md gives the source).
 struct OdometryNoise {
-  double translation = 0.0;  // sd of the translation error per metre travelled (fraction)
-  double rotation = 0.0;     // sd of the rotation error per radian turned (fraction)
+  double translation = 0.01;  // sd of the translation scale error (fraction)
+  double rotation = 0.02;     // sd of the rotation scale error (fraction)
 };
 
 struct RobotConfig {
