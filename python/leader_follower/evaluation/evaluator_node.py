@@ -14,6 +14,7 @@ from visualization_msgs.msg import MarkerArray
 
 from leader_follower.evaluation import end_condition
 from leader_follower.evaluation.config import ConfigError, load_config
+from leader_follower.evaluation.estimate_sampler import EstimateSampler
 from leader_follower.evaluation.metrics import compute_metrics
 from leader_follower.evaluation.runlog import RunLog
 from leader_follower.evaluation.summary import format_table, summary_rows, write_atomic, \
@@ -54,6 +55,7 @@ class EvaluatorNode:
             rospy.Subscriber('/fiducial_transforms', FiducialTransformArray,
                              self._on_fiducials, queue_size=50),
         ]
+        self.estimates = EstimateSampler({'leader': leader, 'follower': follower})
         self.timer = rospy.Timer(rospy.Duration(TICK), self._on_tick)
 
     @staticmethod
@@ -94,6 +96,7 @@ class EvaluatorNode:
         if self._first_tick is None:
             self._first_tick = (now, time.monotonic())
         with self.lock:
+            self.estimates.sample(self.log)
             outcome = self.end.check(now, self.log.mission_ended(), self.log.current_mode())
         if self.config.publish_markers:
             self._publish_markers(now)

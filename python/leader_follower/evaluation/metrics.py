@@ -3,6 +3,7 @@ import math
 
 import numpy as np
 
+from leader_follower.evaluation.localization_error import localization_error
 from leader_follower.evaluation.runlog import MODES
 from leader_follower.evaluation.tracking import find_losses
 
@@ -143,6 +144,9 @@ def compute_metrics(log, config, end, real_time_factor=None):
             'reacquisition_times': [loss.duration for loss in losses if loss.end is not None],
             'loss_events': [loss._asdict() for loss in losses],
         },
+        'localization': {
+            robot: localization_error(track, log.estimates[robot], start, end)
+            for robot, track in (('leader', log.leader), ('follower', log.follower))},
         'collisions': {
             'robot_robot': sum(1 for e in events if e['kind'] == 'robot_robot'),
             'robot_wall': sum(1 for e in events if e['kind'] == 'robot_wall'),

@@ -147,6 +147,21 @@ def legend_handles():
     return handles
 
 
+def draw_localization_error(axes, metrics):
+    """Each robot's localization error (median / P95 / max) in a box in the corner."""
+    lines = []
+    for robot, error in metrics.get('localization', {}).items():
+        if error.get('samples'):
+            pos, yaw = error['position'], error['yaw_deg']
+            lines.append(f"{robot} localization error: {pos['median']:.3f} / {pos['p95']:.3f} / "
+                         f"{pos['max']:.3f} m, {yaw['median']:.1f} / {yaw['p95']:.1f} / "
+                         f"{yaw['max']:.1f} deg")
+    if lines:
+        axes.text(0.01, 0.01, '\n'.join(['median / P95 / max'] + lines),
+                  transform=axes.transAxes, fontsize=7, va='bottom', ha='left',
+                  bbox={'facecolor': 'white', 'alpha': 0.85, 'edgecolor': 'grey'}, zorder=6)
+
+
 def top_down(path, log, grid, metrics, title='leader_follower run'):
     """Writes the top-down PNG: map, both trajectories coloured by follower mode, events."""
     low, high = view_bounds(log, grid)
@@ -167,6 +182,7 @@ def top_down(path, log, grid, metrics, title='leader_follower run'):
                       textcoords='offset points', fontsize=8, color=colour)
     draw_events(axes, log, metrics)
     frame_view(axes, log, grid)
+    draw_localization_error(axes, metrics)
     rooms, hits = metrics['rooms'], metrics['collisions']
     axes.set_title(f"{title}: rooms {rooms['reached']}/{rooms['total']}, "
                    f"{metrics['tracking']['losses']} track losses, {hits['total']} collisions")

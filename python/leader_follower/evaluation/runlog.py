@@ -19,11 +19,22 @@ class RunLog:
         self.mission = []
         self.detections = []
         self.contacts = []
+        # What each robot's localization believed (map -> base_footprint on tf), by robot.
+        self.estimates = {'leader': [], 'follower': []}
 
     def add_pose(self, robot, t, x, y, yaw):
         track = self.leader if robot == 'leader' else self.follower
         if track and t < track[-1].t:
             track.clear()  # the simulation was reset: keep the new run only
+        track.append(Pose(t, x, y, yaw))
+
+    def add_estimate(self, robot, t, x, y, yaw):
+        track = self.estimates[robot]
+        if track and t <= track[-1].t:
+            if t < track[-1].t:
+                track.clear()  # the simulation was reset
+            else:
+                return  # the same tf sample again
         track.append(Pose(t, x, y, yaw))
 
     def add_mode(self, t, mode, reason=''):

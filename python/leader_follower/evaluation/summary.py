@@ -53,6 +53,13 @@ def summary_rows(metrics):
         ('track losses / longest', f"{track['losses']} / {_fmt(track['longest_loss'], ' s', 1)}"),
         ('collisions robot-robot / wall', f"{hits['robot_robot']} / {hits['robot_wall']}"),
     ]
+    for robot, error in metrics.get('localization', {}).items():
+        if error['samples']:
+            pos, yaw = error['position'], error['yaw_deg']
+            rows.append((f'{robot} localization error median / P95 / max',
+                         f"{_fmt(pos['median'], digits=3)} / {_fmt(pos['p95'], digits=3)} / "
+                         f"{_fmt(pos['max'], digits=3)} m, {_fmt(yaw['median'], digits=1)} / "
+                         f"{_fmt(yaw['p95'], digits=1)} / {_fmt(yaw['max'], digits=1)} deg"))
     for mode, seconds in metrics['mode_time'].items():
         if seconds > 0.0 or mode != 'unknown':
             rows.append((f'time {mode}', _fmt(seconds, ' s', 1)))
