@@ -15,6 +15,7 @@ from std_srvs.srv import Empty
 from leader_follower.srv import SetRobotPose
 
 KITCHEN = (-1.7, -2.2, 0.5)
+LIVINGROOM = (6.5, -2.5, 2.0)
 POSITION_TOLERANCE = 0.15  # m
 YAW_TOLERANCE = math.radians(5.0)
 
@@ -44,6 +45,8 @@ class KidnappedRobotTest(unittest.TestCase):
                     rospy.Subscriber('/leader/amcl_pose', PoseWithCovarianceStamped,
                                      cls.on_amcl_pose)]
         cls.cmd = rospy.Publisher('/leader/cmd_vel', Twist, queue_size=1)
+        cls.initial_pose = rospy.Publisher('/leader/initialpose', PoseWithCovarianceStamped,
+                                           queue_size=1, latch=True)
         for name in ('/world/set_robot_pose', '/leader/global_localization',
                      '/leader/request_nomotion_update'):
             rospy.wait_for_service(name, 30.0)
@@ -109,6 +112,25 @@ class KidnappedRobotTest(unittest.TestCase):
         self.assertIsNotNone(found_at, f'not found within {self.recovery_time} s of sim time: '
                              f'error {position:.2f} m, {math.degrees(yaw):.1f} deg')
         rospy.loginfo(f'kidnapped robot found {found_at:.1f} s after global_localization')
+
+        # Kidnapped again, and told where it is (rviz's "2D Pose Estimate").
+        answer = self.set_pose('leader', Pose2D(*LIVINGROOM))
+        self.assertTrue(answer.success, answer.message)
+        wait_for(lambda: math.hypot(self.truth[0] - LIVINGROOM[0],
+                                    self.truth[1] - LIVINGROOM[1]) < 0.01, 'the teleport')
+        msg = PoseWithCovarianceStamped()
+        msg.header.frame_id = 'map'
+        msg.pose.pose.position.x, msg.pose.pose.position.y = LIVINGROOM[:2]
+        msg.pose.pose.orientation.z = math.sin(LIVINGROOM[2] / 2.0)
+        msg.pose.pose.orientation.w = math.cos(LIVINGROOM[2] / 2.0)
+        msg.pose.covariance[0] = msg.pose.covariance[7] = 0.01
+        msg.pose.covariance[35] = 0.01
+        self.initial_pose.publish(msg)
+        wait_for(lambda: self.amcl_pose.header.stamp.to_sec() > rospy.get_time() - 1.0
+                 and math.hypot(self.amcl_pose.pose.pose.position.x - LIVINGROOM[0],
+                                self.amcl_pose.pose.pose.position.y - LIVINGROOM[1]) < 0.3,
+                 'amcl_pose at the initial pose', 20.0)
+        wait_for(self.located, 'the estimate at the initial pose', 20.0)
 
 
 if __name__ == '__main__':
