@@ -1,5 +1,6 @@
 <launch>
-  <!-- The whole mission, headless: simulator and map, the follower's camera and ArUco
+  <!-- The whole mission, headless: simulator and map, each robot's localization (amcl by
+       default), the follower's camera and ArUco
        detector, both navigation servers, the marker spawner, the leader's tour, the
        fiducial broadcaster, the follower and the evaluator. The evaluator is the only
        required node: the launch ends when it does, with outcome succeeded, failed,
@@ -21,6 +22,9 @@
   <arg name="camera_rate" default="30.0"/>     <!-- Hz, sim time -->
   <arg name="following_distance" default="0.8"/>
   <arg name="heading_source" default="marker"/>
+  <!-- amcl: each robot localizes with its laser; ground_truth: the simulator publishes
+       map -> odom exactly -->
+  <arg name="localization" default="amcl"/>
   <arg name="bag_camera_rate" default="2.0"/>   <!-- Hz of the camera images in the bag -->
   <!-- false keeps the evaluator (and so the launch) up after the run, for rostests -->
   <arg name="exit_when_done" default="true"/>
@@ -32,6 +36,22 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="map" value="$(arg map)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="publish_map_to_odom" value="$(eval localization == 'ground_truth')"/>
+  </include>
+
+  <include file="$(find leader_follower)/launch/localization.launch">
+    <arg name="robot" value="leader"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="localization" value="$(arg localization)"/>
+    <arg name="required" value="false"/>
+    <arg name="seed" value="$(arg seed)"/>
+  </include>
+  <include file="$(find leader_follower)/launch/localization.launch">
+    <arg name="robot" value="follower"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="localization" value="$(arg localization)"/>
+    <arg name="required" value="false"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
 
@@ -65,9 +85,10 @@
   <node pkg="leader_follower" type="evaluator" name="evaluator" output="screen"
         required="true">
     <rosparam command="load" file="$(find leader_follower)/config/evaluator.yaml"/>
-    <rosparam param="watch_nodes">[/world_simulator, /map_server, /leader/move_base,
-      /follower/move_base, /follower/vision_manager, /follower/camera, /follower/aruco_detect,
-      /leader, /follower, /fiducial_broadcaster]</rosparam>
+    <rosparam param="watch_nodes" subst_value="true">[/world_simulator, /map_server,
+      /leader/move_base, /follower/move_base, /follower/vision_manager, /follower/camera,
+      /follower/aruco_detect, /leader, /follower, /fiducial_broadcaster
+      $(eval ', /leader/amcl, /follower/amcl' if localization == 'amcl' else '')]</rosparam>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>

@@ -9,6 +9,8 @@
   <arg name="seed" default="0"/>
   <arg name="paused" default="false"/>
   <arg name="nodelet" default="false"/>
+  <!-- false when a localization node publishes map -> odom (launch/localization.launch) -->
+  <arg name="publish_map_to_odom" default="true"/>
   <!-- The navigation map for map_server: by default the map the world file names; a
        map_server YAML given here overrides it (the simulator keeps the world file's). -->
   <arg name="map" default=""/>
@@ -23,6 +25,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="paused" value="$(arg paused)"/>
+    <param name="publish_map_to_odom" value="$(arg publish_map_to_odom)"/>
   </node>
 
   <group if="$(arg nodelet)">
@@ -35,6 +38,8 @@
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="paused" value="$(arg paused)"/>
+      <param name="publish_map_to_odom" value="$(arg publish_map_to_odom)"/>
+    <param name="publish_map_to_odom" value="$(arg publish_map_to_odom)"/>
     </node>
   </group>
 
