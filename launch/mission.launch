@@ -82,13 +82,14 @@
     <arg name="heading_source" value="$(arg heading_source)"/>
   </include>
 
+  <arg name="localization_nodes" value="$(eval ', /leader/amcl, /follower/amcl' if localization == 'amcl' else '')"/>
   <node pkg="leader_follower" type="evaluator" name="evaluator" output="screen"
         required="true">
     <rosparam command="load" file="$(find leader_follower)/config/evaluator.yaml"/>
     <rosparam param="watch_nodes" subst_value="true">[/world_simulator, /map_server,
       /leader/move_base, /follower/move_base, /follower/vision_manager, /follower/camera,
       /follower/aruco_detect, /leader, /follower, /fiducial_broadcaster
-      $(eval ', /leader/amcl, /follower/amcl' if localization == 'amcl' else '')]</rosparam>
+      $(arg localization_nodes)]</rosparam>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
