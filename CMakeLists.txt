@@ -81,6 +81,7 @@ catkin_install_python(PROGRAMS
   python/scripts/evaluator
   python/scripts/export_bag
   python/scripts/run_trials
+  python/scripts/random_tour
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY cpp/include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(FILES cpp/world/nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/cpp/world)
