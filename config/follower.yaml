@@ -1,29 +1,39 @@
 # follower: follows the leader's ArUco marker (modes detect_follow, rotate_search, explore,
 # stopped; see docs/mission.md). Distances in m between robot centres, times in s sim time.
-following_distance: 0.8      # goal on the line of sight, this far short of the leader
+following_distance: 0.8      # goal on the leader's trail, this far (along it) short of the leader
 stop_distance: 0.5           # closer than this: cancel the goal and stand still
 backoff_distance: 0.4        # closer than this: back away at backoff_speed
 backoff_speed: 0.05          # (m/s)
 min_backoff_clearance: 0.15  # back away only with this much laser-free room behind the robot
-min_turn_clearance: 0.28     # turn in place (rotate&search) only with no laser return closer
-                             #   to the centre (Waffle circumscribed radius 0.25); else explore
+min_turn_clearance: 0.28     # turn in place (searching, facing the leader) only with no laser
+                             #   return closer to the centre (Waffle circumscribed radius 0.25)
 freshness: 0.3               # a detection whose image stamp is older than this is lost
 startup_grace: 3.0           # wait this long for the first detection before searching
-lost_grace: 1.0              # after a loss, stand still this long before searching
+lost_timeout: 4.0            # detect_follow's limit without a detection: then rotate_search
+predict_limit: 1.5           # after a loss, follow the tracker's prediction this long, then
+                             #   drive along the trail to where the leader was last seen
+tracker_gate: 0.5            # a detection farther than this (+ max_leader_speed * dt) from the
+max_leader_speed: 0.35       #   prediction is an outlier; (m/s) the tracker's speed bound
+crumb_spacing: 0.15          # breadcrumbs of the leader's trail at least this far apart
+trail_reach: 0.35            # crumbs the follower came this close to are done
+lookahead: 2.0               # the goal at most this far along the trail from the follower
+view_limit: 0.45             # (rad) leader this far off the camera axis (half FOV 0.67) and
+view_turn_distance: 1.6      #   within this distance: stop and turn towards it
+face_tolerance: 0.2          # (rad) standing still: face the leader to within this
+turn_gain: 1.5               # (1/s) turn rate per rad of bearing error
+max_turn_speed: 1.2          # (rad/s) at most 1.82 (the Waffle)
 goal_displacement: 0.1       # no new goal when it moved less than this (and the heading
 goal_heading_change: 0.35    #   less than this, rad) since the goal sent last
 min_goal_interval: 0.5       # at least this long between two goals to move_base
 search_speed: 0.9            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
-search_angle: 6.283185       # (rad) turn this far (one full turn) before exploring
+search_angle: 6.283185       # (rad) turn this far (one full turn), towards where the leader
+                             #   was heading first, before exploring
+explore_timeout: 60.0        # explore's limit: then rotate_search again
 catch_up_distance: 0.9       # after the leader's tour: this close to the leader ends the run
                              #   (>= following_distance + goal_displacement); 0.1 m under
                              #   the 1.0 m the mission must end within, for the error of
                              #   the marker-based estimate of the leader's centre
 end_timeout: 60.0            # after the leader's tour: stop anyway after this long
-goal_heading: leader         # 'leader': the leader's heading from the marker; 'line_of_sight'
-finish_goal_when_lost: true  # marker lost while driving: finish that goal, then search
-chase_when_lost: true        # then drive once to following_distance short of where the leader
-                             #   was last seen, with its heading (it went that way)
 heading_source: marker       # 'marker' (marker pose + attachment) or 'tf' (look up
                              #   leader_frame in tf: ground truth, for comparison only)
 leader_frame: leader_tf/base_link       # used only with heading_source tf
@@ -31,6 +41,8 @@ map_frame: map
 base_frame: follower_tf/base_footprint
 marker_frame: fiducial_marker           # child frame from fiducial_broadcaster
 move_base_action: /follower/move_base
+robot: follower              # the follower's namespace: /<robot>/mode, /<robot>/<cmd_vel_topic>
+cmd_vel_topic: cmd_vel       # the follower's own velocity commands (relative: /<robot>/...)
 rate: 10.0                   # (Hz, sim time) state machine ticks
 scan_topic: /follower/scan   # laser for the turn/back-off clearance checks; '' disables them
 server_timeout: 30.0         # wait this long for move_base at start (then goals wait)

@@ -10,8 +10,8 @@ import random
 import sys
 import timeit
 
-from leader_follower.follower_machine import FollowerMachine
-from leader_follower.follower_types import NAV_ACTIVE, FollowerParams, Inputs
+from leader_follower.following.machine import FollowerMachine
+from leader_follower.following.types import NAV_ACTIVE, FollowerParams, Inputs
 from leader_follower.goal_geometry import Pose2D, leader_from_marker
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout

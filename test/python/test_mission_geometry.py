@@ -134,7 +134,7 @@ def test_bearing_in_view_and_pose_from_transform():
 
 
 def test_scan_clearance_for_turning_and_backing():
-    from leader_follower import clearance
+    from leader_follower.following import clearance
     ranges = [math.inf] * 360
     ranges[0] = 1.0      # 1 m straight ahead of the scanner
     ranges[180] = 0.40   # behind the scanner

@@ -1,4 +1,6 @@
-"""follower: follows the leader's marker with move_base goals (FollowerMachine does the logic)."""
+"""follower: follows the leader's marker with move_base goals (following.machine does the
+logic); its own velocity commands (search turns, facing the leader, backing off) go to
+~cmd_vel_topic, relative to the robot's namespace /<~robot>/ unless absolute."""
 import actionlib
 import rospy
 import tf2_ros
@@ -7,12 +9,12 @@ from geometry_msgs.msg import Twist
 from sensor_msgs.msg import LaserScan
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
-from leader_follower import clearance
 from leader_follower import goal_geometry as geo
-from leader_follower.follower_machine import FollowerMachine
-from leader_follower.follower_types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED,
-                                            CancelGoal, Exit, FollowerParams, Inputs,
-                                            ModeChange, Note, SendGoal, Velocity)
+from leader_follower.following import clearance
+from leader_follower.following.machine import FollowerMachine
+from leader_follower.following.types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED,
+                                             CancelGoal, Exit, FollowerParams, Inputs,
+                                             ModeChange, Note, SendGoal, Velocity)
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FollowerMode, MissionState
@@ -54,8 +56,14 @@ class FollowerNode:
         # ActionClient, not SimpleActionClient: replacing goals often makes the simple client log
         # errors about transitions of the goal it dropped.
         self.client = actionlib.ActionClient(action, MoveBaseAction)
-        self.cmd_pub = rospy.Publisher('/follower/cmd_vel', Twist, queue_size=1)
-        self.mode_pub = rospy.Publisher('/follower/mode', FollowerMode, queue_size=1, latch=True)
+        robot = private('robot', 'follower', where)
+        cmd_vel = private('cmd_vel_topic', 'cmd_vel', where)
+        if not cmd_vel:
+            raise ValueError("follower: ~cmd_vel_topic = '': name a topic (e.g. cmd_vel)")
+        cmd_vel = cmd_vel if cmd_vel.startswith('/') else '/%s/%s' % (robot, cmd_vel)
+        self.cmd_pub = rospy.Publisher(cmd_vel, Twist, queue_size=1)
+        self.mode_pub = rospy.Publisher('/%s/mode' % robot, FollowerMode, queue_size=1,
+                                        latch=True)
         self.mission_ended = False
         rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
         self.turn_clearance = self.rear_clearance = None
@@ -106,7 +114,9 @@ class FollowerNode:
         if marker is None or marker.header.stamp.to_sec() == self.detection_stamp:
             return
         translation, rotation = transform_parts(marker)
-        previous = self.leader.yaw if self.leader is not None else None
+        tracked = self.machine.last_leader if self.machine is not None else None
+        previous = tracked.yaw if tracked is not None else (
+            self.leader.yaw if self.leader is not None else None)
         try:
             leader, _ = geo.leader_from_marker(translation, rotation, self.layout, previous)
         except ValueError as error:

@@ -1,9 +1,17 @@
-"""The follower's state machine (the seed's Algorithm 3), with the course's failures fixed.
+"""The follower's state machine: detect_follow, rotate_search, explore, stopped.
 
-detect_follow: a fresh detection puts a goal on the line of sight, following_distance short
-  of the leader; no new goal for a small displacement; too close: stop, closer: back off.
-rotate_search: the marker is lost; turn in place (<= 1.82 rad/s) for up to search_angle.
-explore: drive to the leader's current goal (/leader_goal) while still looking.
+detect_follow: every accepted detection feeds the tracker and the trail; the goal lies on
+  the leader's trail, following_distance short of it (at most lookahead ahead), facing
+  it. Too close: stand still, closer: back off. Within following distance and standing:
+  turn to face the leader. Driving, the leader more than view_limit off the camera's axis
+  and near: stop and turn towards it before the marker leaves the image. Marker lost: go
+  on towards the predicted leader for predict_limit, then to the trail's end (where the
+  leader was last seen, facing where it was heading); when the trail runs out, or after
+  lost_timeout without a detection, rotate_search.
+rotate_search: turn in place towards where the leader was heading, up to search_angle
+  (time-capped), then explore.
+explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
+  or explore_timeout: rotate_search again.
 stopped: the tour ended and the follower caught up (or searched the last room in vain).
 A fresh detection returns to detect_follow from any mode at once. step() never blocks:
 time comes in with the inputs, so a unit test drives it with a fake clock.
@@ -11,7 +19,10 @@ time comes in with the inputs, so a unit test drives it with a fake clock.
 import math
 
 from leader_follower import goal_geometry as geo
-from leader_follower.follower_types import (
+from leader_follower.following import viewing
+from leader_follower.following.tracker import LeaderTracker
+from leader_follower.following.trail import Trail
+from leader_follower.following.types import (
     DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
     STOPPED, CancelGoal, Exit, ModeChange, Note, SendGoal, Velocity)
 from leader_follower.freshness import detection_age, is_fresh
@@ -20,24 +31,33 @@ from leader_follower.transforms import normalize_angle, yaw_of
 
 class FollowerMachine:
     def __init__(self, params, start_time):
-        self.params = params.validate()
+        self.params = p = params.validate()
         self.mode = DETECT_FOLLOW
-        self.reason = 'starting: waiting up to %.1f s for the marker' % params.startup_grace
+        self.reason = 'starting: waiting up to %.1f s for the marker' % p.startup_grace
         self.start_time = start_time
-        self.last_leader = None       # last leader pose seen fresh
+        self.tracker = LeaderTracker(p.tracker_gate, p.max_leader_speed,
+                                     predict_limit=p.predict_limit)
+        self.trail = Trail(p.crumb_spacing, p.trail_reach)
+        self.last_stamp = None        # the latest detection stamp fed to the tracker
         self.last_goal = None         # last goal sent (follow or explore)
         self.last_goal_time = None
         self.last_room = None         # last room of the tour, kept after the end
         self.searched_last_room = False
         self.explored_room = None     # the leader goal explore is driving to
-        self._search = None           # (start time, turned angle, previous yaw, direction)
+        self.explore_start = None
+        self._search = None           # [start time, turned angle, previous yaw, direction]
         self._last_note = None
         self.end_time = None          # when the tour's end was first seen
-        self._chased = False          # drove to where the leader was last seen, since
+        self._to_trail_end = False    # the lost follower's goal is the trail's end
+        self._turning = False         # a view turn is under way (direct velocity)
         self._out = []
 
+    @property
+    def last_leader(self):
+        return self.tracker.pose
+
     def step(self, inputs):
-        """Commands for this tick (a list of follower_types namedtuples)."""
+        """Commands for this tick (a list of following.types namedtuples)."""
         self._out = []
         if self.mode == STOPPED:
             return self._out
@@ -54,7 +74,10 @@ class FollowerMachine:
             self._stop(inputs.nav, "the leader's tour ended %.0f s ago and the follower has not "
                        'caught up (leader %s)' % (inputs.now - self.end_time, seen))
             return self._out
-        if inputs.leader is not None and is_fresh(inputs.detection_stamp, inputs.now, p.freshness):
+        seen = self._observe(inputs)
+        if inputs.follower is not None:
+            self.trail.prune(inputs.follower)
+        if seen:
             self._seen(inputs, ended)
         elif self.mode == DETECT_FOLLOW:
             self._lost(inputs)
@@ -63,6 +86,20 @@ class FollowerMachine:
         elif self.mode == EXPLORE:
             self._explore(inputs, ended)
         return self._out
+
+    def _observe(self, inputs):
+        """Feed a new detection to the tracker; True when a fresh one was accepted."""
+        stamp = inputs.detection_stamp
+        if inputs.leader is None or stamp is None or stamp == self.last_stamp:
+            return self.tracker.stamp is not None and \
+                is_fresh(self.tracker.stamp, inputs.now, self.params.freshness)
+        self.last_stamp = stamp
+        if not is_fresh(stamp, inputs.now, self.params.freshness):
+            return False
+        if not self.tracker.update(inputs.leader, stamp):
+            return False
+        self.trail.add(self.tracker.pose.x, self.tracker.pose.y)
+        return True
 
     def _enter(self, mode, reason):
         self._out.append(ModeChange(mode, self.mode, reason))
@@ -78,10 +115,13 @@ class FollowerMachine:
             self._out.append(CancelGoal(reason))
         self.last_goal = None
 
+    def _turn_blocked(self, inputs):
+        return inputs.turn_clearance is not None and \
+            inputs.turn_clearance < self.params.min_turn_clearance
+
     def _seen(self, inputs, ended):
-        leader, follower = inputs.leader, inputs.follower
-        self.last_leader = leader
-        self._chased, self._last_note = False, None
+        follower = inputs.follower
+        self._to_trail_end, self._last_note = False, None
         if self.mode != DETECT_FOLLOW:
             age = detection_age(inputs.detection_stamp, inputs.now)
             if self.mode == ROTATE_SEARCH:
@@ -90,26 +130,57 @@ class FollowerMachine:
                 self._cancel(inputs.nav, 'marker seen again')
             self._enter(DETECT_FOLLOW, 'marker seen (image %.2f s old) during %s'
                         % (age, self.mode))
+            self.trail.points = [self.trail.end()]   # the crumbs before the loss are stale
         if follower is None:
             return
+        leader = self.tracker.estimate(inputs.now)
         gap = geo.distance(follower, leader)
         if ended and gap <= self.params.catch_up_distance:
             self._stop(inputs.nav, "the leader's tour has ended and the follower caught up "
                        "with it (%.2f m apart)" % gap)
             return
-        self._follow(inputs, gap, ended)
+        self._follow(inputs, leader, gap, ended)
 
-    def _follow(self, inputs, gap, ended):
-        p, follower, leader = self.params, inputs.follower, inputs.leader
+    def _face(self, inputs, leader, limit):
+        """Turn in place towards the leader when it is more than limit off the camera's
+        axis and the laser leaves room to turn; True while turning."""
+        p = self.params
+        error = viewing.bearing_error(inputs.follower, leader)
+        if self._turning:
+            limit = p.face_tolerance
+        if not viewing.needs_turn(error, limit) or self._turn_blocked(inputs):
+            if self._turning:
+                self._out.append(Velocity(0.0, 0.0))
+                self._turning = False
+            return False
+        self._turning = True
+        self._out.append(Velocity(0.0, viewing.turn_rate(error, p.turn_gain, p.max_turn_speed)))
+        return True
+
+    def _follow(self, inputs, leader, gap, ended):
+        p, follower = self.params, inputs.follower
         if gap < p.stop_distance:
             self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
+            self._turning = False
             backing = gap < p.backoff_distance and (
                 inputs.rear_clearance is None or inputs.rear_clearance >= p.min_backoff_clearance)
             self._out.append(Velocity(-p.backoff_speed if backing else 0.0, 0.0))
             return
         if gap <= p.following_distance + p.goal_displacement:
+            if inputs.nav != NAV_ACTIVE:
+                self._face(inputs, leader, p.face_tolerance)
             return
-        goal = geo.follow_goal(follower, leader, p.following_distance, p.goal_heading)
+        if gap <= p.view_turn_distance and (
+                self._turning or viewing.needs_turn(viewing.bearing_error(follower, leader),
+                                                    p.view_limit)):
+            if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
+                self._cancel(inputs.nav, 'turning towards the leader')
+            if self._face(inputs, leader, p.view_limit):
+                return
+        elif self._turning:
+            self._out.append(Velocity(0.0, 0.0))
+            self._turning = False
+        goal = self.trail.goal(follower, leader, p.following_distance, p.lookahead)
         if goal is None or geo.distance(goal, follower) < p.goal_displacement:
             return
         if self.last_goal is not None and self.last_goal_time is not None:
@@ -127,51 +198,69 @@ class FollowerMachine:
 
     def _lost(self, inputs):
         p = self.params
-        if self.last_leader is None and inputs.now - self.start_time < p.startup_grace:
+        age = self.tracker.age(inputs.now)
+        if age is None:
+            if inputs.now - self.start_time >= p.startup_grace:
+                self._start_search(inputs, 'no marker seen within %.1f s' % p.startup_grace)
             return
-        if p.finish_goal_when_lost and inputs.nav == NAV_ACTIVE and self.last_goal is not None:
+        if self._turning:
+            self._out.append(Velocity(0.0, 0.0))
+            self._turning = False
+        if age > p.lost_timeout:
+            self._start_search(inputs, 'marker lost: no detection for %.2f s > lost_timeout '
+                               '%.2f s' % (age, p.lost_timeout))
             return
-        if p.chase_when_lost and self._chase(inputs):
+        if inputs.follower is None:
             return
-        age = detection_age(inputs.detection_stamp, inputs.now)
-        if age is not None and age < p.freshness + p.lost_grace:
+        if age <= p.predict_limit and not self._to_trail_end:
+            leader = self.tracker.estimate(inputs.now)
+            gap = geo.distance(inputs.follower, leader)
+            if gap > p.following_distance + p.goal_displacement:
+                self._follow(inputs, leader, gap, False)
             return
-        why = 'no marker seen yet' if age is None else \
-            'marker lost: latest image %.2f s old > %.2f s' % (age, p.freshness)
-        self._start_search(inputs, why)
+        self._follow_trail_to_end(inputs, age)
 
-    def _chase(self, inputs):
-        """Once per loss: drive to following_distance short of where the leader was last
-        seen, with its heading, so the camera looks the way it went (e.g. round a corner).
-        Not closer: below ~0.6 m the marker leaves the camera's vertical field of view."""
-        p, seen, follower = self.params, self.last_leader, inputs.follower
-        if self._chased or seen is None or follower is None:
-            return False
-        self._chased = True
-        if geo.distance(follower, seen) <= p.following_distance + p.goal_displacement:
-            return False
-        goal = geo.follow_goal(follower, seen, p.following_distance, 'leader')
-        self._send(goal, inputs.now, 'marker lost: to where the leader was last seen')
-        self._out.append(Note('marker lost: driving to where the leader was last seen '
-                              '(%.2f, %.2f)' % (seen.x, seen.y)))
-        return True
+    def _follow_trail_to_end(self, inputs, age):
+        """Drive along the trail to just short of where the leader was last seen, facing
+        where it was heading (following_distance short when it had stopped there); the
+        trail has run out when the follower is there or move_base cannot get it there."""
+        p, follower = self.params, inputs.follower
+        if not self._to_trail_end:
+            self._to_trail_end = True
+            end = self.trail.end()
+            short = p.following_distance if self.tracker.speed() < 0.05 else p.stop_distance
+            goal = None
+            if end is not None:
+                seen = geo.Pose2D(end[0], end[1], self.tracker.heading())
+                goal = self.trail.goal(follower, seen, short, math.inf)
+            if goal is not None and geo.distance(goal, follower) > p.trail_reach:
+                goal = goal._replace(yaw=self.tracker.heading())
+                self._send(goal, inputs.now, 'marker lost: along the trail to where the '
+                           'leader was last seen')
+                self._out.append(Note('marker lost %.2f s ago: driving along the trail to '
+                                      '(%.2f, %.2f), short of where the leader was last seen '
+                                      '(%.2f, %.2f)' % (age, goal.x, goal.y, end[0], end[1])))
+                return
+            self.last_goal = None
+        if self.last_goal is not None and inputs.nav == NAV_ACTIVE and \
+                geo.distance(self.last_goal, follower) > p.trail_reach:
+            return
+        why = 'could not drive to its end' if inputs.nav == NAV_FAILED else 'at its end'
+        self._start_search(inputs, "marker lost %.2f s ago and the leader's trail ran out "
+                           '(%s)' % (age, why))
 
     def _start_search(self, inputs, reason):
         self._cancel(inputs.nav, reason)
+        self._turning = self._to_trail_end = False
         direction = 1.0
-        if self.last_leader is not None and inputs.follower is not None:
-            f, seen = inputs.follower, self.last_leader
-            bearing = math.atan2(seen.y - f.y, seen.x - f.x)
-            direction = -1.0 if normalize_angle(bearing - f.yaw) < 0 else 1.0
+        seen = self.last_leader
+        if seen is not None and inputs.follower is not None:
+            direction = viewing.search_direction(inputs.follower, seen, self.tracker.heading())
         yaw = inputs.follower.yaw if inputs.follower is not None else None
         self._search = [inputs.now, 0.0, yaw, direction]
         self._enter(ROTATE_SEARCH, reason)
         if not self._turn_blocked(inputs):
             self._out.append(Velocity(0.0, direction * self.params.search_speed))
-
-    def _turn_blocked(self, inputs):
-        return inputs.turn_clearance is not None and \
-            inputs.turn_clearance < self.params.min_turn_clearance
 
     def _rotate(self, inputs, ended):
         p = self.params
@@ -200,18 +289,18 @@ class FollowerMachine:
                        "room without seeing the marker" % how)
             return
         if self.last_room is None:
-            self._search_again(inputs, 'no marker after a full turn and no /leader_goal yet')
+            self._search_again(inputs, 'no marker after rotate&search and no /leader_goal yet')
             return
         goal = self._explore_goal(inputs.follower)
         if goal is None:
             self.searched_last_room = ended
-            self._search_again(inputs, 'no marker after a full turn at room %s'
+            self._search_again(inputs, 'no marker after rotate&search at room %s'
                                % self.last_room.room)
             return
         self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
                     % (how, self.last_room.room))
         self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
-        self.explored_room = self.last_room
+        self.explored_room, self.explore_start = self.last_room, inputs.now
 
     def _search_again(self, inputs, why):
         text = why + ': searching again'
@@ -234,7 +323,7 @@ class FollowerMachine:
     def _explore(self, inputs, ended):
         room = self.last_room.room
         if self.last_room != self.explored_room:
-            self.explored_room = self.last_room
+            self.explored_room, self.explore_start = self.last_room, inputs.now
             goal = self._explore_goal(inputs.follower)
             if goal is not None:
                 self._send(goal, inputs.now, "the leader's goal changed to room %s" % room)
@@ -246,6 +335,9 @@ class FollowerMachine:
             self._start_search(inputs, 'reached room %s without seeing the marker' % room)
         elif inputs.nav in (NAV_FAILED, NAV_IDLE):
             self._start_search(inputs, 'explore goal to room %s failed' % room)
+        elif inputs.now - self.explore_start > self.params.explore_timeout:
+            self._start_search(inputs, 'explore to room %s took longer than explore_timeout '
+                               '%.0f s' % (room, self.params.explore_timeout))
 
     def _stop(self, nav, reason):
         self._cancel(nav, reason)

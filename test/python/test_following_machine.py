@@ -3,11 +3,11 @@ import math
 
 import pytest
 
-from leader_follower.follower_machine import FollowerMachine
-from leader_follower.follower_types import (
+from leader_follower.following.machine import FollowerMachine
+from leader_follower.following.types import (
     DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
     STOPPED, CancelGoal, Exit, FollowerParams, Inputs, ModeChange, Note, SendGoal, Velocity)
-from leader_follower.goal_geometry import Pose2D, distance
+from leader_follower.goal_geometry import Pose2D, distance, follow_goal
 from leader_follower.leader_goal import parse_leader_goal
 
 KITCHEN = parse_leader_goal(['kitchen', [3.0, -3.5, 0, 0, 0, 0, 1]])
@@ -23,6 +23,7 @@ class Run:
     """Feeds the machine and plays move_base: a sent goal is active until told otherwise."""
 
     def __init__(self, **params):
+        params.setdefault("lookahead", 10.0)   # the line-of-sight cases below
         self.machine = FollowerMachine(FollowerParams(**params), start_time=0.0)
         self.nav = NAV_IDLE
         self.follower = Pose2D(0.0, 0.0, 0.0)
@@ -37,30 +38,65 @@ class Run:
         return out
 
 
-def test_follow_goal_on_line_of_sight_then_no_new_goal_for_small_moves():
+def settle(run, start, leader, ticks=15, dt=0.1, **kwargs):
+    """The same detection for a while, so the tracker's filter settles on it."""
+    out = []
+    for k in range(ticks):
+        out += run.step(start + k * dt, leader, **kwargs)
+    return out
+
+
+def drive(run, start, end, speed=0.2, dt=0.1):
+    """The leader drives east along y = 0 from x = 2, seen every tick."""
+    out, t = [], start
+    while t < end - 1e-9:
+        out += run.step(t, Pose2D(2.0 + speed * (t - start), 0.0, 0.0))
+        t += dt
+    return out, t
+
+
+def test_follow_goal_short_of_the_leader_facing_it_then_no_new_goal_for_small_moves():
     run = Run()
     out = run.step(1.0, Pose2D(3.0, 0.0, 0.2))
     goal = of(out, SendGoal)[0].pose
-    assert (goal.x, goal.y, goal.yaw) == pytest.approx((2.2, 0.0, 0.2))
+    assert (goal.x, goal.y, goal.yaw) == pytest.approx((2.2, 0.0, 0.0))
+    near = Run(lookahead=1.5)
+    assert of(near.step(1.0, Pose2D(3.0, 0.0, 0.2)), SendGoal)[0].pose.x == pytest.approx(1.5)
     assert run.machine.mode == DETECT_FOLLOW
-    assert not of(run.step(2.0, Pose2D(3.1, 0.05, 0.25)), SendGoal)
-    moved = of(run.step(3.0, Pose2D(3.5, 0.0, 0.2)), SendGoal)
-    assert moved and moved[0].pose.x == pytest.approx(2.7)
+    assert not of(run.step(2.0, Pose2D(3.05, 0.02, 0.25)), SendGoal)
+    moved = of(settle(run, 3.0, Pose2D(3.5, 0.0, 0.2)), SendGoal)
+    assert moved and moved[-1].pose.x == pytest.approx(2.7, abs=0.05)
+
+
+def test_goal_goes_round_the_corner_the_leader_turned():
+    run = Run(lookahead=10.0)
+    t = 1.0
+    for i in range(11):                        # east to (3, 0), then north to (3, 2)
+        run.step(t, Pose2D(2.0 + 0.1 * i, 0.0, 0.0))
+        t += 0.5
+    for i in range(1, 21):
+        run.step(t, Pose2D(3.0, 0.1 * i, math.pi / 2))
+        t += 0.5
+    goal = run.machine.last_goal
+    assert goal.x == pytest.approx(3.0, abs=0.05) and goal.y == pytest.approx(1.2, abs=0.1)
+    line = follow_goal(run.follower, run.machine.tracker.pose, 0.8, 'line_of_sight')
+    assert abs(line.x - 3.0) > 0.2                   # the line of sight cuts the corner
 
 
 def test_no_goal_within_following_distance_and_rate_limited():
     run = Run()
     assert not run.step(1.0, Pose2D(0.9, 0.0, 0.0))
+    run = Run()
     run.step(2.0, Pose2D(3.0, 0, 0))
-    assert not of(run.step(2.2, Pose2D(4.0, 0, 0)), SendGoal)  # < min_goal_interval
-    assert of(run.step(2.6, Pose2D(4.0, 0, 0)), SendGoal)
+    assert not of(run.step(2.2, Pose2D(3.3, 0, 0)), SendGoal)  # < min_goal_interval
+    assert of(run.step(2.6, Pose2D(3.3, 0, 0)), SendGoal)
 
 
-def test_heading_change_alone_sends_a_new_goal():
+def test_outlier_detection_sends_no_goal():
     run = Run()
     run.step(1.0, Pose2D(3.0, 0.0, 0.0))
-    out = run.step(2.0, Pose2D(3.0, 0.0, 0.6))
-    assert of(out, SendGoal)[0].pose.yaw == pytest.approx(0.6)
+    assert not of(run.step(1.6, Pose2D(6.0, 2.0, 0.0)), SendGoal)
+    assert run.machine.tracker.pose.x == pytest.approx(3.0)
 
 
 def test_failed_goal_is_sent_again():
@@ -72,54 +108,82 @@ def test_failed_goal_is_sent_again():
 
 def test_too_close_stops_and_closer_backs_off():
     run = Run()
-    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
-    out = run.step(2.0, Pose2D(0.45, 0.0, 0.0))
-    assert of(out, CancelGoal) and of(out, Velocity) == [Velocity(0.0, 0.0)]
-    out = run.step(3.0, Pose2D(0.3, 0.0, 0.0))
-    assert of(out, Velocity) == [Velocity(-0.05, 0.0)]
+    run.step(1.0, Pose2D(1.3, 0.0, 0.0))
+    out = settle(run, 2.0, Pose2D(0.45, 0.0, 0.0))
+    assert of(out, CancelGoal) and of(out, Velocity)[-1] == Velocity(0.0, 0.0)
+    out = settle(run, 4.0, Pose2D(0.3, 0.0, 0.0))
+    assert of(out, Velocity)[-1] == Velocity(-0.05, 0.0)
     assert run.machine.mode == DETECT_FOLLOW
 
 
-def test_stale_detection_counts_as_lost_and_search_turns_within_limits():
-    run = Run(finish_goal_when_lost=False, chase_when_lost=False, lost_grace=0.0)
-    run.step(1.0, Pose2D(3.0, 1.0, 0.0))
-    out = run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=0.31)
-    change = of(out, ModeChange)[0]
-    assert change.mode == ROTATE_SEARCH and 'latest image 0.31 s old > 0.30 s' in change.reason
-    assert of(out, CancelGoal)
-    turn = of(out, Velocity)[0]
-    assert turn.linear == 0 and 0 < turn.angular <= 1.82  # leader was to the left: turn left
-
-
-def test_lost_grace_stands_still_before_searching():
-    run = Run(finish_goal_when_lost=False, chase_when_lost=False)
-    run.step(1.0, Pose2D(3.0, 1.0, 0.0))
-    assert not run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=1.2)
-    assert of(run.step(1.6, Pose2D(3.0, 1.0, 0.0), age=1.31), ModeChange)
-
-
-def test_lost_then_chase_to_where_the_leader_was_seen_then_search():
+def test_standing_it_turns_to_face_the_leader_then_stops_turning():
     run = Run()
-    run.step(1.0, Pose2D(3.0, 0.0, 1.2))
-    assert not run.step(2.0)  # still driving to the follow goal
+    out = run.step(1.0, Pose2D(0.8 * math.cos(0.5), 0.8 * math.sin(0.5), 0.0))
+    assert of(out, Velocity)[0].linear == 0 and of(out, Velocity)[0].angular > 0
+    run.follower = Pose2D(0.0, 0.0, 0.45)
+    out = run.step(1.1, Pose2D(0.8 * math.cos(0.5), 0.8 * math.sin(0.5), 0.0))
+    assert of(out, Velocity) == [Velocity(0.0, 0.0)]
+    out = run.machine.step(Inputs(1.2, Pose2D(0, 0, -0.5), Pose2D(0.8, 0.0, 0.0), 1.15, KITCHEN,
+                                  False, NAV_IDLE, turn_clearance=0.2))
+    assert not [v for v in of(out, Velocity) if v.angular]   # no room to turn
+
+
+def test_driving_it_turns_towards_a_near_leader_before_the_marker_leaves_the_image():
+    run = Run()
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    assert run.nav == NAV_ACTIVE
+    leader = Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0)
+    out = settle(run, 1.1, leader, ticks=8)
+    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
+    far = Run()
+    far.step(1.0, Pose2D(3.0, 0.0, 0.0))
+    out = settle(far, 1.1, Pose2D(3.0 * math.cos(0.6), 3.0 * math.sin(0.6), 0.0), ticks=8)
+    assert not of(out, CancelGoal)                     # far: the goal turns it anyway
+
+
+def test_short_loss_follows_the_prediction():
+    run = Run()
+    _, t = drive(run, 1.0, 6.0)
+    sent = run.machine.last_goal
     run.nav = NAV_SUCCEEDED
-    run.follower = Pose2D(1.8, 0.0, 0.0)
-    out = run.step(3.0)
-    chase = of(out, SendGoal)[0].pose
-    assert (chase.x, chase.y, chase.yaw) == pytest.approx((2.2, 0.0, 1.2))
-    assert 'last seen (3.00, 0.00)' in of(out, Note)[0].text
+    out = run.step(t + 1.0)
+    assert run.machine.mode == DETECT_FOLLOW and not of(out, ModeChange)
+    assert of(out, SendGoal) and of(out, SendGoal)[0].pose.x > sent.x + 0.1
+
+
+def test_loss_drives_along_the_trail_facing_the_leaders_heading_then_searches():
+    run = Run()
+    _, t = drive(run, 1.0, 6.0)
+    seen = run.machine.trail.end()
+    out = []
+    for k in range(1, 20):
+        out += run.step(t + 0.1 * k)
+    goal = of(out, SendGoal)[-1].pose
+    assert goal.x == pytest.approx(seen[0] - 0.5, abs=0.05)
+    assert goal.yaw == pytest.approx(0, abs=0.1)
+    assert 'driving along the trail' in of(out, Note)[0].text
     assert run.machine.mode == DETECT_FOLLOW
     run.nav = NAV_SUCCEEDED
-    assert of(run.step(4.0), ModeChange)[0].mode == ROTATE_SEARCH
+    change = of(run.step(t + 2.1), ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and "trail ran out (at its end)" in change.reason
 
 
-def test_no_chase_when_already_there_and_chase_again_after_each_sighting():
-    run = Run(finish_goal_when_lost=False)
-    run.step(1.0, Pose2D(0.95, 0.0, 0.0))
-    assert of(run.step(2.5), ModeChange)[0].mode == ROTATE_SEARCH
-    run.step(3.0, Pose2D(3.0, 0.0, 0.0))
-    run.nav = NAV_SUCCEEDED
-    assert of(run.step(4.5), SendGoal)
+def test_detect_follow_never_runs_on_longer_than_lost_timeout_without_detections():
+    run = Run()
+    _, t = drive(run, 1.0, 6.0)
+    changes = []
+    for k in range(1, 60):
+        changes += of(run.step(t + 0.1 * k), ModeChange)    # move_base never gets there
+    change = changes[0]
+    assert change.mode == ROTATE_SEARCH and 'lost_timeout 4.00 s' in change.reason
+    assert float(change.reason.split('for ')[1].split(' s')[0]) <= 4.0 + 0.15
+
+
+def test_stale_detection_counts_as_lost():
+    run = Run()
+    run.step(1.0, Pose2D(3.0, 1.0, 0.0))
+    run.step(1.5, Pose2D(3.0, 1.0, 0.0), age=0.31)
+    assert run.machine.tracker.stamp == pytest.approx(0.95)
 
 
 def test_blocked_turn_skips_to_explore_and_blocked_rear_holds_still():
@@ -132,11 +196,10 @@ def test_blocked_turn_skips_to_explore_and_blocked_rear_holds_still():
     assert change.mode == EXPLORE and 'could not turn in place (an obstacle 0.20 m' in change.reason
     assert Velocity(0.0, 0.0) in out and not [v for v in of(out, Velocity) if v.angular]
     run = Run()
-    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
     out = run.machine.step(Inputs(2.0, run.follower, Pose2D(0.3, 0, 0), 1.95, KITCHEN, False,
                                   NAV_ACTIVE, rear_clearance=0.1))
     assert of(out, Velocity) == [Velocity(0.0, 0.0)]
-    out = run.machine.step(Inputs(3.0, run.follower, Pose2D(0.3, 0, 0), 2.95, KITCHEN, False,
+    out = run.machine.step(Inputs(2.1, run.follower, Pose2D(0.3, 0, 0), 2.05, KITCHEN, False,
                                   NAV_IDLE, rear_clearance=0.5))
     assert of(out, Velocity) == [Velocity(-0.05, 0.0)]
 
@@ -148,22 +211,23 @@ def test_fresh_enough_detection_is_followed():
     assert not of(run.step(2.0, Pose2D(3.0, 0.0, 0.0), age=0.29), ModeChange)
 
 
-def test_lost_while_driving_finishes_the_goal_first():
-    run = Run(chase_when_lost=False)
-    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
-    assert not run.step(2.0)
-    run.nav = NAV_SUCCEEDED
-    assert of(run.step(3.0), ModeChange)[0].mode == ROTATE_SEARCH
-
-
-def test_startup_grace_then_search_direction_right_when_leader_was_right():
+def test_startup_grace_then_search_towards_where_the_leader_was_heading():
     run = Run()
     assert not run.step(1.0)
     out = run.step(3.5)
-    assert of(out, ModeChange)[0].reason == 'no marker seen yet'
-    run = Run(finish_goal_when_lost=False, chase_when_lost=False)
-    run.step(1.0, Pose2D(3.0, -1.0, 0.0))
-    assert of(run.step(2.5), Velocity)[0].angular < 0
+    assert of(out, ModeChange)[0].reason == 'no marker seen within 3.0 s'
+    for heading, side in ((-math.pi / 2, -1), (math.pi / 2, 1)):
+        run = Run()
+        t = 1.0
+        for k in range(15):                     # the leader drives off, turning to `heading`
+            run.step(t, Pose2D(3.0 + 0.02 * k * math.cos(heading),
+                               0.02 * k * math.sin(heading), heading))
+            t += 0.1
+        for k in range(1, 60):
+            out = run.step(t + 0.1 * k)
+            if run.machine.mode == ROTATE_SEARCH:
+                break
+        assert math.copysign(1, of(out, Velocity)[0].angular) == side
 
 
 def rotate_full_turn(run, start, speed=0.9, dt=0.1, **kwargs):
@@ -241,7 +305,7 @@ def test_explore_when_already_near_the_room_searches_there():
         run.follower = run.follower._replace(yaw=math.remainder(run.follower.yaw + 0.09, 6.2832))
         notes += of(run.step(now), Note)
     assert run.machine.mode == ROTATE_SEARCH
-    assert notes == [Note('no marker after a full turn at room kitchen: searching again')]
+    assert notes == [Note('no marker after rotate&search at room kitchen: searching again')]
     now, out = rotate_full_turn(run, now, goal=END)
     assert run.machine.mode == STOPPED and of(out, Exit)
 
@@ -264,12 +328,11 @@ def test_stop_when_tour_ended_and_caught_up():
     assert run.machine.mode == DETECT_FOLLOW
     out = run.step(2.0, Pose2D(2.5, 0.0, 0.0), goal=END)
     assert not of(out, Exit)  # ended but 2.5 m away: keep following
-    out = run.step(3.0, Pose2D(0.95, 0.0, 0.0), goal=END)
+    out = settle(run, 2.1, Pose2D(0.95, 0.0, 0.0), goal=END)
     assert of(out, ModeChange)[0].mode == STOPPED
-    assert "tour has ended and the follower caught up with it (0.95 m apart)" in \
-        of(out, Exit)[0].message
+    assert "tour has ended and the follower caught up with it" in of(out, Exit)[0].message
     assert of(out, CancelGoal) and Velocity(0.0, 0.0) in out
-    assert run.step(4.0, Pose2D(0.95, 0.0, 0.0), goal=END) == []
+    assert run.step(9.0, Pose2D(0.95, 0.0, 0.0), goal=END) == []
 
 
 def test_tour_ended_but_never_caught_up_stops_after_end_timeout():
@@ -288,10 +351,10 @@ def test_after_the_tour_a_reached_goal_short_of_the_leader_is_sent_again():
     run.step(1.0, Pose2D(3.0, 0.0, 0.0))
     run.nav = NAV_SUCCEEDED
     run.follower = Pose2D(2.1, 0.0, 0.0)  # within move_base's tolerance of the goal (2.2, 0)
-    assert not of(run.step(2.0, Pose2D(3.15, 0.0, 0.0)), SendGoal)  # goal moved < 0.2 m
+    assert not of(settle(run, 2.0, Pose2D(3.15, 0.0, 0.0)), SendGoal)  # goal moved < 0.2 m
     run.machine.params.catch_up_distance = 1.0
-    out = run.step(3.0, Pose2D(3.15, 0.0, 0.0), goal=END)
-    assert of(out, SendGoal)[0].pose.x == pytest.approx(2.35) and not of(out, Exit)
+    out = run.step(3.5, Pose2D(3.15, 0.0, 0.0), goal=END)
+    assert of(out, SendGoal)[0].pose.x == pytest.approx(2.35, abs=0.02) and not of(out, Exit)
 
 
 def test_mission_state_alone_also_ends():
@@ -319,7 +382,8 @@ def test_ended_and_lost_explores_last_room_then_stops_after_searching_it():
     ({'search_speed': 2.0}, r'~search_speed = 2.0 must be in \(0, 1.82\]'),
     ({'stop_distance': 1.0}, r'~stop_distance \(1.0\) < ~following_distance'),
     ({'freshness': float('nan')}, r'~freshness = nan must be a non-negative number'),
-    ({'goal_heading': 'north'}, r"~goal_heading = 'north' must be one of"),
+    ({'predict_limit': 5.0}, r'~predict_limit \(5.0\) must be <= ~lost_timeout'),
+    ({'max_turn_speed': 0.0}, r'~max_turn_speed = 0.0 must be in'),
     ({'search_angle': 0.0}, r'~search_angle = 0.0 must be positive'),
     ({'catch_up_distance': 0.9}, r'~catch_up_distance \(0.9\) must be >= ~following_distance'),
 ])

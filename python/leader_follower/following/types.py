@@ -4,7 +4,7 @@ from collections import namedtuple
 from dataclasses import dataclass, fields
 from typing import Optional
 
-from leader_follower.goal_geometry import HEADING_MODES, Pose2D
+from leader_follower.goal_geometry import Pose2D
 
 DETECT_FOLLOW = 'detect_follow'
 ROTATE_SEARCH = 'rotate_search'
@@ -20,7 +20,7 @@ NAV_IDLE, NAV_ACTIVE, NAV_SUCCEEDED, NAV_FAILED = 'idle', 'active', 'succeeded',
 
 @dataclass
 class FollowerParams:
-    following_distance: float = 0.8     # m, leader centre to goal
+    following_distance: float = 0.8     # m, leader centre to goal, along the leader's trail
     stop_distance: float = 0.5          # m, closer than this: cancel the goal and stand still
     backoff_distance: float = 0.4       # m, closer than this: back away
     backoff_speed: float = 0.05         # m/s
@@ -29,17 +29,26 @@ class FollowerParams:
     #                                     turn in place (Waffle circumscribed radius 0.25)
     freshness: float = 0.3              # s (sim), an older detection counts as lost
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
-    lost_grace: float = 1.0             # s (sim), stand still this long after a loss
+    lost_timeout: float = 4.0           # s (sim), detect_follow's limit without a detection
+    predict_limit: float = 1.5          # s (sim), follow the predicted leader this long
+    tracker_gate: float = 0.5           # m (+ max_leader_speed * dt): farther is an outlier
+    max_leader_speed: float = 0.35      # m/s, the tracker's velocity bound
+    crumb_spacing: float = 0.15         # m between two breadcrumbs of the leader's trail
+    trail_reach: float = 0.35           # m, crumbs the follower came this close to are done
+    lookahead: float = 2.0              # m along the trail, the farthest goal from the follower
+    view_limit: float = 0.45            # rad off the camera axis: turn towards the leader
+    view_turn_distance: float = 1.6     # m, such turns only when the leader is this close
+    face_tolerance: float = 0.2         # rad, standing still: face the leader to within this
+    turn_gain: float = 1.5              # 1/s, turn rate per rad of bearing error
+    max_turn_speed: float = 1.2         # rad/s
     goal_displacement: float = 0.2      # m, smaller goal moves send no new goal
     goal_heading_change: float = 0.35   # rad, smaller heading changes send no new goal
     min_goal_interval: float = 0.5      # s (sim), between two goals sent to move_base
     search_speed: float = 0.9           # rad/s, rotate&search turn rate
     search_angle: float = 2 * math.pi   # rad, how far rotate&search turns before exploring
+    explore_timeout: float = 60.0       # s (sim), explore's limit before searching again
     catch_up_distance: float = 1.0      # m, after the tour: this close to the leader is done
     end_timeout: float = 60.0           # s (sim) after the tour's end: stop even if not caught up
-    goal_heading: str = 'leader'        # 'leader' (from the marker) or 'line_of_sight'
-    finish_goal_when_lost: bool = True  # drive on to the last follow goal before searching
-    chase_when_lost: bool = True        # then towards where the leader was last seen
 
     def validate(self, where='follower'):
         """Raise ValueError naming the parameter and its value."""
@@ -49,9 +58,10 @@ class FollowerParams:
                                     or not math.isfinite(value) or value < 0):
                 raise ValueError('%s: ~%s = %r must be a non-negative number'
                                  % (where, f.name, value))
-        if not 0 < self.search_speed <= WAFFLE_MAX_ANGULAR:
-            raise ValueError('%s: ~search_speed = %r must be in (0, %.2f] rad/s (the Waffle)'
-                             % (where, self.search_speed, WAFFLE_MAX_ANGULAR))
+        for name in ('search_speed', 'max_turn_speed'):
+            if not 0 < getattr(self, name) <= WAFFLE_MAX_ANGULAR:
+                raise ValueError('%s: ~%s = %r must be in (0, %.2f] rad/s (the Waffle)'
+                                 % (where, name, getattr(self, name), WAFFLE_MAX_ANGULAR))
         if not self.backoff_distance <= self.stop_distance < self.following_distance:
             raise ValueError(
                 '%s: need ~backoff_distance (%r) <= ~stop_distance (%r) < ~following_distance (%r)'
@@ -61,11 +71,14 @@ class FollowerParams:
                 '%s: ~catch_up_distance (%r) must be >= ~following_distance + ~goal_displacement '
                 '(%r): closer than that no goal is sent, so the follower would never stop'
                 % (where, self.catch_up_distance, self.following_distance + self.goal_displacement))
-        if self.goal_heading not in HEADING_MODES:
-            raise ValueError('%s: ~goal_heading = %r must be one of %s'
-                             % (where, self.goal_heading, ', '.join(HEADING_MODES)))
-        if self.search_angle <= 0:
-            raise ValueError('%s: ~search_angle = %r must be positive' % (where, self.search_angle))
+        for name in ('search_angle', 'lost_timeout', 'predict_limit', 'crumb_spacing',
+                     'explore_timeout', 'lookahead'):
+            if getattr(self, name) <= 0:
+                raise ValueError('%s: ~%s = %r must be positive'
+                                 % (where, name, getattr(self, name)))
+        if self.predict_limit > self.lost_timeout:
+            raise ValueError('%s: ~predict_limit (%r) must be <= ~lost_timeout (%r)'
+                             % (where, self.predict_limit, self.lost_timeout))
         return self
 
 

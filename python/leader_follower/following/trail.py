@@ -1,0 +1,85 @@
+"""The leader's breadcrumbs: where it was seen, in order, and the follower's goal along them.
+
+The goal lies on the path follower -> crumbs ahead of it -> leader, `distance` short of the leader
+measured along that path, and never more than `lookahead` along it from the follower: so
+the follower turns the corners the leader turned instead of cutting across them. Crumbs
+the follower has come within `reach` of are dropped with all before them (when the
+leader's path loops back past the follower, the loop is dropped too).
+"""
+import math
+
+from leader_follower.goal_geometry import Pose2D
+
+
+class Trail:
+    def __init__(self, spacing=0.15, reach=0.35, max_length=40.0):
+        self.spacing, self.reach, self.max_length = spacing, reach, max_length
+        self.points = []
+
+    def __len__(self):
+        return len(self.points)
+
+    def add(self, x, y):
+        if self.points and math.hypot(x - self.points[-1][0],
+                                      y - self.points[-1][1]) < self.spacing:
+            return
+        self.points.append((x, y))
+        while len(self.points) > 2 and self.length() > self.max_length:
+            self.points.pop(0)
+
+    def length(self):
+        return sum(math.dist(a, b) for a, b in zip(self.points, self.points[1:]))
+
+    def end(self):
+        """The latest crumb (where the leader was last seen), None when empty."""
+        return self.points[-1] if self.points else None
+
+    def prune(self, follower):
+        """Drop the crumbs up to the last one the follower is within reach of."""
+        last = None
+        for i, (x, y) in enumerate(self.points):
+            if math.hypot(x - follower.x, y - follower.y) < self.reach:
+                last = i
+        if last is not None:
+            del self.points[:last + 1]
+
+    def remaining(self, follower):
+        """Path length from the follower along the crumbs ahead of it to the latest one."""
+        path = [(follower.x, follower.y)] + self.points[self._nearest(follower):]
+        return sum(math.dist(a, b) for a, b in zip(path, path[1:]))
+
+    def _nearest(self, follower):
+        """Index of the first crumb still ahead: the nearest one, or the one after it when
+        the follower is already past it towards the next."""
+        if not self.points:
+            return 0
+        here = (follower.x, follower.y)
+        i = min(range(len(self.points)), key=lambda k: math.dist(here, self.points[k]))
+        if i + 1 < len(self.points) and math.dist(here, self.points[i + 1]) < \
+                math.dist(self.points[i], self.points[i + 1]):
+            i += 1
+        return i
+
+    def goal(self, follower, leader, distance, lookahead):
+        """Pose2D on the path, `distance` short of the leader and at most `lookahead`
+        from the follower along the path, facing the leader; None when the follower is
+        already within `distance` of the leader along the path."""
+        path = [(follower.x, follower.y)] + self.points[self._nearest(follower):] + \
+            [(leader.x, leader.y)]
+        lengths = [math.dist(a, b) for a, b in zip(path, path[1:])]
+        target = min(sum(lengths) - distance, lookahead)
+        if target <= 0:
+            return None
+        for (a, b), length in zip(zip(path, path[1:]), lengths):
+            if target <= length and length > 0:
+                t = target / length
+                x, y = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+                break
+            target -= length
+        else:
+            x, y = path[-1]
+        if math.hypot(leader.x - x, leader.y - y) > 1e-6:
+            yaw = math.atan2(leader.y - y, leader.x - x)
+        else:
+            yaw = leader.yaw
+        return Pose2D(x, y, yaw)
