@@ -1,8 +1,9 @@
 #!/bin/bash
-# make bench: seeded trials of the whole mission on the small house (run_trials), one table
-# with the mean, minimum and maximum of every metric and the whole stack's real-time factor.
-# LF_TRIALS runs (default 3), LF_PARALLEL at a time (default 1: this machine has 2 cores),
-# into LF_BENCH_OUT (default build/bench/<date>); extra arguments go to run_trials.
+# make bench: the world suite's trials (tools/bench_suite.py): every world x LF_TOURS seeded
+# random tours (default 2) of LF_ROOMS rooms (default 4), one mission at a time at
+# real-time factor LF_RTF (default 3), into LF_BENCH_OUT (default build/bench/suite-<date>);
+# a table per world and one overall, written into docs/benchmarks.md. LF_WORLDS picks worlds
+# (comma-separated); extra arguments go to bench_suite.py (e.g. --own-tours, name:=value).
 set -euo pipefail
 export PATH="/usr/bin:$PATH"
 repo="$(cd "$(dirname "$0")/.." && pwd)"
@@ -12,7 +13,10 @@ set +u
 source "$ws/devel/setup.bash"
 set -u
 export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
-out="${LF_BENCH_OUT:-$repo/build/bench/$(date -u +%Y%m%d-%H%M%S)}"
-echo "[bench] ${LF_TRIALS:-3} runs into $out"
-exec /usr/bin/python3 "$repo/python/scripts/run_trials" --runs "${LF_TRIALS:-3}" \
-  --parallel "${LF_PARALLEL:-1}" --out "$out" record:=false "$@"
+out="${LF_BENCH_OUT:-$repo/build/bench/suite-$(date -u +%Y%m%d-%H%M%S)}"
+worlds=()
+if [[ -n "${LF_WORLDS:-}" ]]; then worlds=(--worlds "$LF_WORLDS"); fi
+echo "[bench] world suite, ${LF_TOURS:-2} random tours per world, into $out"
+exec /usr/bin/python3 "$repo/tools/bench_suite.py" --tours "${LF_TOURS:-2}" \
+  --rooms "${LF_ROOMS:-4}" --real-time-factor "${LF_RTF:-3}" --out "$out" \
+  --docs "$repo/docs/benchmarks.md" "${worlds[@]}" "$@"

@@ -79,12 +79,12 @@ def office():
     c.rect(20.2, 1.0, 22.0, 12.5, FREE)      # corridor east
     c.rect(6.0, 10.7, 22.0, 12.5, FREE)      # corridor north
     c.rect(1.0, 2.95, 9.0, 9.5, FREE)        # office west
-    c.rect(4.0, 2.8, 5.0, 2.95, FREE)        #   its door
+    c.rect(4.0, 2.8, 5.0, 2.95, FREE)        # its door
     c.rect(9.15, 2.95, 20.05, 10.55, FREE)   # open-plan office
-    c.rect(12.0, 2.8, 13.0, 2.95, FREE)      #   door to the south corridor
-    c.rect(20.05, 6.0, 20.2, 7.0, FREE)      #   door to the east corridor
+    c.rect(12.0, 2.8, 13.0, 2.95, FREE)      # its door to the south corridor
+    c.rect(20.05, 6.0, 20.2, 7.0, FREE)      # its door to the east corridor
     c.rect(1.0, 9.65, 5.85, 13.0, FREE)      # office north-west
-    c.rect(5.85, 11.1, 6.0, 12.1, FREE)      #   its door to the north corridor
+    c.rect(5.85, 11.1, 6.0, 12.1, FREE)      # its door to the north corridor
     for desk in ((2.0, 7.0, 3.6, 7.8), (5.5, 4.2, 7.1, 5.0), (1.0, 4.5, 1.8, 6.1),
                  (12.0, 5.5, 17.0, 7.5),      # the central desks
                  (9.15, 8.8, 10.75, 9.6), (18.2, 3.5, 19.4, 4.3), (17.5, 9.5, 19.1, 10.3),

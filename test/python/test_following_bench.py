@@ -1,0 +1,41 @@
+"""The suite's summary rows: targets judged per run and overall, missing runs failed."""
+from leader_follower.evaluation.trials_suite import BEGIN, END, format_rows, replace_block, \
+    summarise
+
+
+def metrics(p95=1.1, share=0.92, final=0.9, reached=4, collisions=0, duration=100.0):
+    return {'outcome': 'completed', 'rooms': {'reached': reached, 'total': 4},
+            'collisions': {'total': collisions}, 'distance_leader_moving': {'p95': p95},
+            'tracking': {'tracked_share': share, 'tracked_time': share * duration, 'losses': 3},
+            'final_distance': final, 'real_time_factor': 3.0}
+
+
+def test_all_targets_met():
+    row = summarise([(4, metrics(share=0.95)), (4, metrics(p95=1.4, share=0.85, duration=50))])
+    assert all(row['met'].values())
+    assert row['p95_max'] == 1.4 and row['tracked_min'] == 0.85
+    assert abs(row['tracked_overall'] - (95 + 42.5) / 150) < 1e-9
+    assert row['rooms'] == 8 and row['losses'] == 6
+
+
+def test_each_miss_is_flagged():
+    assert not summarise([(4, metrics(p95=1.6))])['met']['p95']
+    assert not summarise([(4, metrics(share=0.79))])['met']['tracked']
+    assert not summarise([(4, metrics(share=0.88)), (4, metrics(share=0.89))])['met']['tracked']
+    assert not summarise([(4, metrics(final=1.2))])['met']['final']
+    assert not summarise([(4, metrics(reached=3))])['met']['rooms']
+    assert not summarise([(4, metrics(collisions=1))])['met']['collisions']
+
+
+def test_a_run_without_metrics_fails_every_target():
+    row = summarise([(4, metrics()), (5, None)])
+    assert row['rooms_total'] == 9 and row['completed'] == 1
+    assert not any(row['met'].values())
+    assert '| w | 2 (1 completed) | 4 / 9 (x) |' in format_rows({'w': row})
+
+
+def test_block_between_markers_is_replaced_and_the_rest_kept():
+    doc = 'intro\n%s\nold\n%s\nafter\n' % (BEGIN, END)
+    new = replace_block(doc, 'new table')
+    assert new == 'intro\n%s\nnew table\n%s\nafter\n' % (BEGIN, END)
+    assert replace_block('page\n', 'x').endswith('%s\nx\n%s\n' % (BEGIN, END))
