@@ -9,7 +9,7 @@ min_turn_clearance: 0.28     # turn in place (searching, facing the leader) only
                              #   return closer to the centre (Waffle circumscribed radius 0.25)
 freshness: 0.3               # a detection whose image stamp is older than this is lost
 startup_grace: 3.0           # wait this long for the first detection before searching
-lost_timeout: 4.0            # detect_follow's limit without a detection: then rotate_search
+lost_timeout: 8.0            # detect_follow's limit without a detection: then rotate_search
 predict_limit: 1.5           # after a loss, follow the tracker's prediction this long, then
                              #   drive along the trail to where the leader was last seen
 tracker_gate: 0.5            # a detection farther than this (+ max_leader_speed * dt) from the
@@ -17,8 +17,11 @@ max_leader_speed: 0.35       #   prediction is an outlier; (m/s) the tracker's s
 crumb_spacing: 0.15          # breadcrumbs of the leader's trail at least this far apart
 trail_reach: 0.35            # crumbs the follower came this close to are done
 lookahead: 2.0               # the goal at most this far along the trail from the follower
+speed_lead: 1.5              # (s) a moving leader's goal is this x its speed closer (move_base
+                             #   slows down near its goal; at least stop_distance + displacement)
 view_limit: 0.45             # (rad) leader this far off the camera axis (half FOV 0.67) and
 view_turn_distance: 1.6      #   within this distance: stop and turn towards it
+view_turn_pause: 2.0         # after such a turn, none for this long (no turn/drive livelock)
 face_tolerance: 0.2          # (rad) standing still: face the leader to within this
 turn_gain: 1.5               # (1/s) turn rate per rad of bearing error
 max_turn_speed: 1.2          # (rad/s) at most 1.82 (the Waffle)

@@ -17,9 +17,9 @@ import yaml
 from leader_follower.transforms import quaternion_from_yaw
 from leader_follower.waypoints import dump_waypoints, parse_room, write_atomically
 
-# Centre line to the nearest wall for the Waffle to pass: its half width (0.145 m) plus the
-# navigation's footprint_padding (0.075 m, config/navigation.yaml).
-PASSAGE_CLEARANCE = 0.22
+# Centre line to the nearest wall on a plan: the clearance the navigation's planner keeps by
+# default (plan_clearance 0: circumscribed radius + 1.41 cells, docs/nav.md).
+PASSAGE_CLEARANCE = 0.32
 ROOM_CLEARANCE = 0.8     # m around a room: the leader, and the follower parked behind it
 MIN_SPACING = 2.0        # m between two rooms, and from the leader's start
 

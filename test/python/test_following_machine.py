@@ -24,6 +24,7 @@ class Run:
 
     def __init__(self, **params):
         params.setdefault("lookahead", 10.0)   # the line-of-sight cases below
+        params.setdefault("speed_lead", 0.0)
         self.machine = FollowerMachine(FollowerParams(**params), start_time=0.0)
         self.nav = NAV_IDLE
         self.follower = Pose2D(0.0, 0.0, 0.0)
@@ -90,6 +91,25 @@ def test_no_goal_within_following_distance_and_rate_limited():
     run.step(2.0, Pose2D(3.0, 0, 0))
     assert not of(run.step(2.2, Pose2D(3.3, 0, 0)), SendGoal)  # < min_goal_interval
     assert of(run.step(2.6, Pose2D(3.3, 0, 0)), SendGoal)
+
+
+def test_a_moving_leader_gets_a_closer_goal():
+    for lead, short in ((0.25, 0.8 - 0.25 * 0.2), (10.0, 0.5 + 0.2)):   # bounded below
+        run = Run(speed_lead=lead)
+        _, t = drive(run, 1.0, 8.0)
+        assert run.machine.tracker.speed() == pytest.approx(0.2, abs=0.02)
+        run.nav = NAV_FAILED
+        goal = of(run.step(t + 0.5, Pose2D(2.0 + 0.2 * (t + 0.5 - 1.0), 0.0, 0.0)), SendGoal)
+        leader = run.machine.tracker.estimate(t + 0.5)
+        assert leader.x - goal[0].pose.x == pytest.approx(short, abs=0.05)
+
+
+def test_explore_at_the_leaders_room_goes_to_where_it_was_last_seen():
+    run = Run()
+    run.step(1.0, Pose2D(2.5, 0.0, 0.0))
+    run.follower = Pose2D(3.0, -3.5, 0.0)        # at the kitchen, the leader's goal
+    assert run.machine._explore_goal(run.follower) == \
+        follow_goal(run.follower, Pose2D(2.5, 0.0, 0.0), 0.8, 'line_of_sight')
 
 
 def test_outlier_detection_sends_no_goal():
@@ -172,11 +192,11 @@ def test_detect_follow_never_runs_on_longer_than_lost_timeout_without_detections
     run = Run()
     _, t = drive(run, 1.0, 6.0)
     changes = []
-    for k in range(1, 60):
+    for k in range(1, 100):
         changes += of(run.step(t + 0.1 * k), ModeChange)    # move_base never gets there
     change = changes[0]
-    assert change.mode == ROTATE_SEARCH and 'lost_timeout 4.00 s' in change.reason
-    assert float(change.reason.split('for ')[1].split(' s')[0]) <= 4.0 + 0.15
+    assert change.mode == ROTATE_SEARCH and 'lost_timeout 8.00 s' in change.reason
+    assert float(change.reason.split('for ')[1].split(' s')[0]) <= 8.0 + 0.15
 
 
 def test_stale_detection_counts_as_lost():
@@ -223,7 +243,7 @@ def test_startup_grace_then_search_towards_where_the_leader_was_heading():
             run.step(t, Pose2D(3.0 + 0.02 * k * math.cos(heading),
                                0.02 * k * math.sin(heading), heading))
             t += 0.1
-        for k in range(1, 60):
+        for k in range(1, 120):
             out = run.step(t + 0.1 * k)
             if run.machine.mode == ROTATE_SEARCH:
                 break
@@ -382,7 +402,7 @@ def test_ended_and_lost_explores_last_room_then_stops_after_searching_it():
     ({'search_speed': 2.0}, r'~search_speed = 2.0 must be in \(0, 1.82\]'),
     ({'stop_distance': 1.0}, r'~stop_distance \(1.0\) < ~following_distance'),
     ({'freshness': float('nan')}, r'~freshness = nan must be a non-negative number'),
-    ({'predict_limit': 5.0}, r'~predict_limit \(5.0\) must be <= ~lost_timeout'),
+    ({'predict_limit': 9.0}, r'~predict_limit \(9.0\) must be <= ~lost_timeout'),
     ({'max_turn_speed': 0.0}, r'~max_turn_speed = 0.0 must be in'),
     ({'search_angle': 0.0}, r'~search_angle = 0.0 must be positive'),
     ({'catch_up_distance': 0.9}, r'~catch_up_distance \(0.9\) must be >= ~following_distance'),

@@ -80,7 +80,7 @@ def test_rooms_only_where_the_start_reaches(tmp_path):
 
 def test_unknown_cells_are_solid_unless_the_world_says_not(tmp_path):
     rows = ['#' * 60] + ['#' + '.' * 20 + '?' * 38 + '#'] * 38 + ['#' * 60]
-    path = write_world(str(tmp_path), rows, leader=(0.6, 1.0), follower=(0.3, 1.0))
+    path = write_world(str(tmp_path), rows, leader=(0.55, 1.3), follower=(0.55, 0.6))
     tour = random_tour.generate(path, 1, seed=0, min_spacing=0.0, clearance=0.3)
     assert tour['room1']['position']['x'] < 1.05
     with open(path, 'a') as stream:

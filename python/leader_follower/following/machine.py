@@ -50,6 +50,7 @@ class FollowerMachine:
         self.end_time = None          # when the tour's end was first seen
         self._to_trail_end = False    # the lost follower's goal is the trail's end
         self._turning = False         # a view turn is under way (direct velocity)
+        self._turn_end = None         # when the latest view turn ended
         self._out = []
 
     @property
@@ -151,7 +152,7 @@ class FollowerMachine:
         if not viewing.needs_turn(error, limit) or self._turn_blocked(inputs):
             if self._turning:
                 self._out.append(Velocity(0.0, 0.0))
-                self._turning = False
+                self._turning, self._turn_end = False, inputs.now
             return False
         self._turning = True
         self._out.append(Velocity(0.0, viewing.turn_rate(error, p.turn_gain, p.max_turn_speed)))
@@ -170,9 +171,10 @@ class FollowerMachine:
             if inputs.nav != NAV_ACTIVE:
                 self._face(inputs, leader, p.face_tolerance)
             return
-        if gap <= p.view_turn_distance and (
-                self._turning or viewing.needs_turn(viewing.bearing_error(follower, leader),
-                                                    p.view_limit)):
+        paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
+        if gap <= p.view_turn_distance and (self._turning or (
+                not paused and viewing.needs_turn(viewing.bearing_error(follower, leader),
+                                                  p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
                 self._cancel(inputs.nav, 'turning towards the leader')
             if self._face(inputs, leader, p.view_limit):
@@ -180,7 +182,9 @@ class FollowerMachine:
         elif self._turning:
             self._out.append(Velocity(0.0, 0.0))
             self._turning = False
-        goal = self.trail.goal(follower, leader, p.following_distance, p.lookahead)
+        short = max(p.following_distance - p.speed_lead * self.tracker.speed(),
+                    p.stop_distance + p.goal_displacement)
+        goal = self.trail.goal(follower, leader, short, p.lookahead)
         if goal is None or geo.distance(goal, follower) < p.goal_displacement:
             return
         if self.last_goal is not None and self.last_goal_time is not None:
@@ -310,15 +314,20 @@ class FollowerMachine:
         self._search = [inputs.now, 0.0, self._search[2], self._search[3]]
 
     def _explore_goal(self, follower):
-        """Short of the leader's goal by following_distance, facing it; None when near it."""
+        """Short of the leader's goal by following_distance, facing it; when the follower
+        is already there, short of where the leader was last seen; None when near both."""
         x, y, _, qx, qy, qz, qw = self.last_room.pose
         room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
         if follower is None:
             return room
         p = self.params
-        if geo.distance(follower, room) <= p.following_distance + p.goal_displacement:
-            return None
-        return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
+        near = p.following_distance + p.goal_displacement
+        if geo.distance(follower, room) > near:
+            return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
+        seen = self.last_leader
+        if seen is not None and geo.distance(follower, seen) > near:
+            return geo.follow_goal(follower, seen, p.following_distance, 'line_of_sight')
+        return None
 
     def _explore(self, inputs, ended):
         room = self.last_room.room

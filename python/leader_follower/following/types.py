@@ -29,15 +29,17 @@ class FollowerParams:
     #                                     turn in place (Waffle circumscribed radius 0.25)
     freshness: float = 0.3              # s (sim), an older detection counts as lost
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
-    lost_timeout: float = 4.0           # s (sim), detect_follow's limit without a detection
+    lost_timeout: float = 8.0           # s (sim), detect_follow's limit without a detection
     predict_limit: float = 1.5          # s (sim), follow the predicted leader this long
     tracker_gate: float = 0.5           # m (+ max_leader_speed * dt): farther is an outlier
     max_leader_speed: float = 0.35      # m/s, the tracker's velocity bound
     crumb_spacing: float = 0.15         # m between two breadcrumbs of the leader's trail
     trail_reach: float = 0.35           # m, crumbs the follower came this close to are done
     lookahead: float = 2.0              # m along the trail, the farthest goal from the follower
+    speed_lead: float = 1.5             # s: a moving leader's goal is this x its speed closer
     view_limit: float = 0.45            # rad off the camera axis: turn towards the leader
     view_turn_distance: float = 1.6     # m, such turns only when the leader is this close
+    view_turn_pause: float = 2.0        # s (sim) after one such turn before the next
     face_tolerance: float = 0.2         # rad, standing still: face the leader to within this
     turn_gain: float = 1.5              # 1/s, turn rate per rad of bearing error
     max_turn_speed: float = 1.2         # rad/s
