@@ -410,3 +410,19 @@ def test_ended_and_lost_explores_last_room_then_stops_after_searching_it():
 def test_bad_parameters_name_the_key(bad, message):
     with pytest.raises(ValueError, match=message):
         FollowerMachine(FollowerParams(**bad), 0.0)
+
+
+def test_a_near_leader_lost_is_faced_and_waited_for_until_lost_timeout():
+    run = Run()
+    leader = Pose2D(0.9 * math.cos(0.5), 0.9 * math.sin(0.5), 0.0)
+    settle(run, 1.0, leader)
+    run.follower = Pose2D(0.0, 0.0, 0.0)
+    out, t = [], 2.5
+    while run.machine.mode == DETECT_FOLLOW and t < 20.0:
+        out += run.step(t)
+        t += 0.1
+    assert [n for n in of(out, Note) if 'facing where the leader was' in n.text]
+    assert [v for v in of(out, Velocity) if v.angular > 0]           # turns to face it
+    change = of(out, ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'lost_timeout' in change.reason
+    assert t - 2.4 == pytest.approx(8.0, abs=0.3)

@@ -7,7 +7,9 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   and near: stop and turn towards it before the marker leaves the image. Marker lost: go
   on towards the predicted leader for predict_limit, then to the trail's end (where the
   leader was last seen, facing where it was heading); when the trail runs out, or after
-  lost_timeout without a detection, rotate_search.
+  lost_timeout without a detection, rotate_search; a leader lost within
+  view_turn_distance (turning on the spot, its marker edge-on) is faced and waited for
+  until lost_timeout.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
 explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
@@ -248,6 +250,19 @@ class FollowerMachine:
             self.last_goal = None
         if self.last_goal is not None and inputs.nav == NAV_ACTIVE and \
                 geo.distance(self.last_goal, follower) > p.trail_reach:
+            return
+        seen = self.last_leader
+        if inputs.nav != NAV_FAILED and seen is not None and \
+                geo.distance(follower, seen) <= p.view_turn_distance:
+            # lost this near, the leader is most likely turning on the spot with its marker
+            # edge-on: face where it was until it shows a face again (lost_timeout at most)
+            if self.last_goal is not None:
+                self._cancel(inputs.nav, 'waiting for the near leader')
+            if self._last_note != 'wait':
+                self._out.append(Note('marker lost %.2f s ago %.2f m away: facing where the '
+                                      'leader was' % (age, geo.distance(follower, seen))))
+                self._last_note = 'wait'
+            self._face(inputs, seen, p.face_tolerance)
             return
         why = 'could not drive to its end' if inputs.nav == NAV_FAILED else 'at its end'
         self._start_search(inputs, "marker lost %.2f s ago and the leader's trail ran out "
