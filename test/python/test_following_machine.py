@@ -426,3 +426,12 @@ def test_a_near_leader_lost_is_faced_and_waited_for_until_lost_timeout():
     change = of(out, ModeChange)[0]
     assert change.mode == ROTATE_SEARCH and 'lost_timeout' in change.reason
     assert t - 2.4 == pytest.approx(8.0, abs=0.3)
+
+
+def test_a_lost_leader_too_near_to_see_makes_the_follower_back_away():
+    run = Run()
+    settle(run, 1.0, Pose2D(0.55, 0.0, 0.0))
+    out = []
+    for k in range(25):
+        out += run.step(2.5 + 0.1 * k)
+    assert Velocity(-0.05, 0.0) in out and run.machine.mode == DETECT_FOLLOW

@@ -262,7 +262,15 @@ class FollowerMachine:
                 self._out.append(Note('marker lost %.2f s ago %.2f m away: facing where the '
                                       'leader was' % (age, geo.distance(follower, seen))))
                 self._last_note = 'wait'
-            self._face(inputs, seen, p.face_tolerance)
+            gap = geo.distance(follower, seen)
+            if gap < p.stop_distance + p.goal_displacement:
+                # too near to see it (the marker leaves the image's bottom): back away
+                clear = inputs.rear_clearance is None or \
+                    inputs.rear_clearance >= p.min_backoff_clearance
+                self._turning = False
+                self._out.append(Velocity(-p.backoff_speed if clear else 0.0, 0.0))
+            else:
+                self._face(inputs, seen, p.face_tolerance)
             return
         why = 'could not drive to its end' if inputs.nav == NAV_FAILED else 'at its end'
         self._start_search(inputs, "marker lost %.2f s ago and the leader's trail ran out "
