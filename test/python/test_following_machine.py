@@ -412,7 +412,7 @@ def test_bad_parameters_name_the_key(bad, message):
         FollowerMachine(FollowerParams(**bad), 0.0)
 
 
-def test_a_near_leader_lost_is_faced_and_waited_for_until_lost_timeout():
+def test_a_near_leader_lost_is_faced_and_waited_for_near_wait():
     run = Run()
     leader = Pose2D(0.9 * math.cos(0.5), 0.9 * math.sin(0.5), 0.0)
     settle(run, 1.0, leader)
@@ -424,8 +424,8 @@ def test_a_near_leader_lost_is_faced_and_waited_for_until_lost_timeout():
     assert [n for n in of(out, Note) if 'facing where the leader was' in n.text]
     assert [v for v in of(out, Velocity) if v.angular > 0]           # turns to face it
     change = of(out, ModeChange)[0]
-    assert change.mode == ROTATE_SEARCH and 'lost_timeout' in change.reason
-    assert t - 2.4 == pytest.approx(8.0, abs=0.3)
+    assert change.mode == ROTATE_SEARCH and 'trail ran out' in change.reason
+    assert t - 2.4 == pytest.approx(1.5 + 3.0, abs=0.3)
 
 
 def test_a_lost_leader_too_near_to_see_makes_the_follower_back_away():

@@ -8,8 +8,8 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   on towards the predicted leader for predict_limit, then to the trail's end (where the
   leader was last seen, facing where it was heading); when the trail runs out, or after
   lost_timeout without a detection, rotate_search; a leader lost within
-  view_turn_distance (turning on the spot, its marker edge-on) is faced and waited for
-  until lost_timeout.
+  view_turn_distance (turning on the spot, its marker edge-on) is faced (or backed away
+  from, when too near to see) and waited for near_wait first.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
 explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
@@ -253,9 +253,10 @@ class FollowerMachine:
             return
         seen = self.last_leader
         if inputs.nav != NAV_FAILED and seen is not None and \
+                age <= p.predict_limit + p.near_wait and \
                 geo.distance(follower, seen) <= p.view_turn_distance:
             # lost this near, the leader is most likely turning on the spot with its marker
-            # edge-on: face where it was until it shows a face again (lost_timeout at most)
+            # edge-on: face where it was for near_wait, it may show a face again
             if self.last_goal is not None:
                 self._cancel(inputs.nav, 'waiting for the near leader')
             if self._last_note != 'wait':
