@@ -425,7 +425,7 @@ def test_a_near_leader_lost_is_faced_and_waited_for_near_wait():
     assert [v for v in of(out, Velocity) if v.angular > 0]           # turns to face it
     change = of(out, ModeChange)[0]
     assert change.mode == ROTATE_SEARCH and 'trail ran out' in change.reason
-    assert t - 2.4 == pytest.approx(1.5 + 3.0, abs=0.3)
+    assert t - 2.4 == pytest.approx(1.5 + 2.0, abs=0.3)
 
 
 def test_a_lost_leader_too_near_to_see_makes_the_follower_back_away():
