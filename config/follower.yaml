@@ -12,7 +12,7 @@ startup_grace: 3.0           # wait this long for the first detection before sea
 lost_timeout: 8.0            # detect_follow's limit without a detection: then rotate_search
 predict_limit: 1.5           # after a loss, follow the tracker's prediction this long, then
                              #   drive along the trail to where the leader was last seen
-near_wait: 2.0               # then a leader lost near (turning, marker edge-on) is waited for
+near_wait: 0.5               # then a leader lost near (turning, marker edge-on) is waited for
 tracker_gate: 0.5            # a detection farther than this (+ max_leader_speed * dt) from the
 max_leader_speed: 0.35       #   prediction is an outlier; (m/s) the tracker's speed bound
 crumb_spacing: 0.15          # breadcrumbs of the leader's trail at least this far apart

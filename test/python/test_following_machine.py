@@ -425,11 +425,11 @@ def test_a_near_leader_lost_is_faced_and_waited_for_near_wait():
     assert [v for v in of(out, Velocity) if v.angular > 0]           # turns to face it
     change = of(out, ModeChange)[0]
     assert change.mode == ROTATE_SEARCH and 'trail ran out' in change.reason
-    assert t - 2.4 == pytest.approx(1.5 + 2.0, abs=0.3)
+    assert t - 2.4 == pytest.approx(1.5 + 0.5, abs=0.3)
 
 
 def test_a_lost_leader_too_near_to_see_makes_the_follower_back_away():
-    run = Run()
+    run = Run(near_wait=3.0)
     settle(run, 1.0, Pose2D(0.55, 0.0, 0.0))
     out = []
     for k in range(25):

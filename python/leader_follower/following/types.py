@@ -31,7 +31,7 @@ class FollowerParams:
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
     lost_timeout: float = 8.0           # s (sim), detect_follow's limit without a detection
     predict_limit: float = 1.5          # s (sim), follow the predicted leader this long
-    near_wait: float = 2.0              # s (sim) after that, wait this long for a near leader
+    near_wait: float = 0.5              # s (sim) after that, wait this long for a near leader
     tracker_gate: float = 0.5           # m (+ max_leader_speed * dt): farther is an outlier
     max_leader_speed: float = 0.35      # m/s, the tracker's velocity bound
     crumb_spacing: float = 0.15         # m between two breadcrumbs of the leader's trail
