@@ -435,3 +435,18 @@ def test_a_lost_leader_too_near_to_see_makes_the_follower_back_away():
     for k in range(25):
         out += run.step(2.5 + 0.1 * k)
     assert Velocity(-0.05, 0.0) in out and run.machine.mode == DETECT_FOLLOW
+
+
+def test_a_failed_explore_goal_is_sent_again_after_a_pause_without_mode_flips():
+    run = Run()
+    run.step(3.5)
+    now, _ = rotate_full_turn(run, 3.5)
+    assert run.machine.mode == EXPLORE
+    run.nav = NAV_FAILED
+    out = []
+    for k in range(1, 15):
+        out += run.step(now + 0.1 * k)
+    assert not of(out, ModeChange) and 'trying again' in of(out, Note)[0].text
+    assert not of(out, SendGoal)
+    out = run.step(now + 2.2)
+    assert of(out, SendGoal) and run.machine.mode == EXPLORE

@@ -30,6 +30,8 @@ from leader_follower.following.types import (
 from leader_follower.freshness import detection_age, is_fresh
 from leader_follower.transforms import normalize_angle, yaw_of
 
+EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+
 
 class FollowerMachine:
     def __init__(self, params, start_time):
@@ -47,6 +49,7 @@ class FollowerMachine:
         self.searched_last_room = False
         self.explored_room = None     # the leader goal explore is driving to
         self.explore_start = None
+        self._failed_at = None        # when explore's goal failed (retried after a pause)
         self._search = None           # [start time, turned angle, previous yaw, direction]
         self._last_note = None
         self.end_time = None          # when the tour's end was first seen
@@ -328,7 +331,7 @@ class FollowerMachine:
         self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
                     % (how, self.last_room.room))
         self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
-        self.explored_room, self.explore_start = self.last_room, inputs.now
+        self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
 
     def _search_again(self, inputs, why):
         text = why + ': searching again'
@@ -357,6 +360,7 @@ class FollowerMachine:
         room = self.last_room.room
         if self.last_room != self.explored_room:
             self.explored_room, self.explore_start = self.last_room, inputs.now
+            self._failed_at = None
             goal = self._explore_goal(inputs.follower)
             if goal is not None:
                 self._send(goal, inputs.now, "the leader's goal changed to room %s" % room)
@@ -366,11 +370,24 @@ class FollowerMachine:
         elif inputs.nav == NAV_SUCCEEDED:
             self.searched_last_room = ended
             self._start_search(inputs, 'reached room %s without seeing the marker' % room)
-        elif inputs.nav in (NAV_FAILED, NAV_IDLE):
-            self._start_search(inputs, 'explore goal to room %s failed' % room)
         elif inputs.now - self.explore_start > self.params.explore_timeout:
             self._start_search(inputs, 'explore to room %s took longer than explore_timeout '
                                '%.0f s' % (room, self.params.explore_timeout))
+        elif inputs.nav in (NAV_FAILED, NAV_IDLE):
+            # move_base refused or gave up (e.g. the follower is pressed against an
+            # obstacle): send the goal again after a pause rather than flip modes each tick
+            if self._failed_at is None:
+                self._failed_at = inputs.now
+                self._out.append(Note('explore goal to room %s failed: trying again in %.0f s'
+                                      % (room, EXPLORE_RETRY)))
+            elif inputs.now - self._failed_at >= EXPLORE_RETRY:
+                self._failed_at = None
+                goal = self._explore_goal(inputs.follower)
+                if goal is None:
+                    self._start_search(inputs, 'explore goal to room %s failed and the follower '
+                                       'is near it' % room)
+                else:
+                    self._send(goal, inputs.now, 'explore to room %s again' % room)
 
     def _stop(self, nav, reason):
         self._cancel(nav, reason)
