@@ -12,13 +12,13 @@ startup_grace: 3.0           # wait this long for the first detection before sea
 lost_timeout: 8.0            # detect_follow's limit without a detection: then rotate_search
 predict_limit: 1.5           # after a loss, follow the tracker's prediction this long, then
                              #   drive along the trail to where the leader was last seen
-near_wait: 0.5               # then a leader lost near (turning, marker edge-on) is waited for
+near_wait: 0.0               # then a leader lost near (turning, marker edge-on) is waited for
 tracker_gate: 0.5            # a detection farther than this (+ max_leader_speed * dt) from the
 max_leader_speed: 0.35       #   prediction is an outlier; (m/s) the tracker's speed bound
 crumb_spacing: 0.15          # breadcrumbs of the leader's trail at least this far apart
 trail_reach: 0.35            # crumbs the follower came this close to are done
 lookahead: 2.0               # the goal at most this far along the trail from the follower
-speed_lead: 1.5              # (s) a moving leader's goal is this x its speed closer (move_base
+speed_lead: 0.0              # (s) a moving leader's goal is this x its speed closer (move_base
                              #   slows down near its goal; at least stop_distance + displacement)
 view_limit: 0.45             # (rad) leader this far off the camera axis (half FOV 0.67) and
 view_turn_distance: 1.6      #   within this distance: stop and turn towards it
@@ -29,7 +29,7 @@ max_turn_speed: 1.2          # (rad/s) at most 1.82 (the Waffle)
 goal_displacement: 0.1       # no new goal when it moved less than this (and the heading
 goal_heading_change: 0.35    #   less than this, rad) since the goal sent last
 min_goal_interval: 0.5       # at least this long between two goals to move_base
-search_speed: 1.2            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
+search_speed: 0.9            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
 search_angle: 6.283185       # (rad) turn this far (one full turn), towards where the leader
                              #   was heading, then explore towards /leader_goal
 explore_timeout: 60.0        # explore's limit: then rotate_search again
