@@ -9,7 +9,7 @@ min_turn_clearance: 0.28     # turn in place (searching, facing the leader) only
                              #   return closer to the centre (Waffle circumscribed radius 0.25)
 freshness: 0.3               # a detection whose image stamp is older than this is lost
 startup_grace: 3.0           # wait this long for the first detection before searching
-lost_timeout: 8.0            # detect_follow's limit without a detection: then rotate_search
+lost_timeout: 4.0            # detect_follow's limit without a detection: then rotate_search
 predict_limit: 1.5           # after a loss, follow the tracker's prediction this long, then
                              #   drive along the trail to where the leader was last seen
 near_wait: 0.0               # then a leader lost near (turning, marker edge-on) is waited for

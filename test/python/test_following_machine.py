@@ -195,8 +195,8 @@ def test_detect_follow_never_runs_on_longer_than_lost_timeout_without_detections
     for k in range(1, 100):
         changes += of(run.step(t + 0.1 * k), ModeChange)    # move_base never gets there
     change = changes[0]
-    assert change.mode == ROTATE_SEARCH and 'lost_timeout 8.00 s' in change.reason
-    assert float(change.reason.split('for ')[1].split(' s')[0]) <= 8.0 + 0.15
+    assert change.mode == ROTATE_SEARCH and 'lost_timeout 4.00 s' in change.reason
+    assert float(change.reason.split('for ')[1].split(' s')[0]) <= 4.0 + 0.15
 
 
 def test_stale_detection_counts_as_lost():

@@ -29,7 +29,7 @@ class FollowerParams:
     #                                     turn in place (Waffle circumscribed radius 0.25)
     freshness: float = 0.3              # s (sim), an older detection counts as lost
     startup_grace: float = 3.0          # s (sim), wait this long for the first detection
-    lost_timeout: float = 8.0           # s (sim), detect_follow's limit without a detection
+    lost_timeout: float = 4.0           # s (sim), detect_follow's limit without a detection
     predict_limit: float = 1.5          # s (sim), follow the predicted leader this long
     near_wait: float = 0.5              # s (sim) after that, wait this long for a near leader
     tracker_gate: float = 0.5           # m (+ max_leader_speed * dt): farther is an outlier
