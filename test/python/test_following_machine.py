@@ -413,7 +413,7 @@ def test_bad_parameters_name_the_key(bad, message):
 
 
 def test_a_near_leader_lost_is_faced_and_waited_for_near_wait():
-    run = Run()
+    run = Run(near_wait=0.5)
     leader = Pose2D(0.9 * math.cos(0.5), 0.9 * math.sin(0.5), 0.0)
     settle(run, 1.0, leader)
     run.follower = Pose2D(0.0, 0.0, 0.0)
@@ -450,3 +450,14 @@ def test_a_failed_explore_goal_is_sent_again_after_a_pause_without_mode_flips():
     assert not of(out, SendGoal)
     out = run.step(now + 2.2)
     assert of(out, SendGoal) and run.machine.mode == EXPLORE
+
+
+def test_a_near_leader_lost_is_searched_for_at_once_without_near_wait():
+    run = Run(near_wait=0.0)
+    settle(run, 1.0, Pose2D(1.2, 0.3, 0.0))
+    out, t = [], 2.5
+    while run.machine.mode == DETECT_FOLLOW and t < 10.0:
+        out += run.step(t)
+        t += 0.1
+    assert not of(out, SendGoal) and run.machine.mode == ROTATE_SEARCH
+    assert t - 2.4 == pytest.approx(1.5, abs=0.3)
