@@ -17,6 +17,11 @@ out="${LF_BENCH_OUT:-$repo/build/bench/suite-$(date -u +%Y%m%d-%H%M%S)}"
 worlds=()
 if [[ -n "${LF_WORLDS:-}" ]]; then worlds=(--worlds "$LF_WORLDS"); fi
 echo "[bench] world suite, ${LF_TOURS:-2} random tours per world, into $out"
+settings=""
+for name in LF_TOURS LF_ROOMS LF_RTF LF_WORLDS; do
+  if [[ -n "${!name:-}" ]]; then settings+="$name=${!name} "; fi
+done
+export LF_BENCH_COMMAND="${settings}make bench${*:+ (tools/bench.sh $*)}"
 exec /usr/bin/python3 "$repo/tools/bench_suite.py" --tours "${LF_TOURS:-2}" \
   --rooms "${LF_ROOMS:-4}" --real-time-factor "${LF_RTF:-3}" --out "$out" \
   --docs "$repo/docs/benchmarks.md" "${worlds[@]}" "$@"

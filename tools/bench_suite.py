@@ -8,8 +8,9 @@ mission each (run_trials --runs 1), a table per world and one overall against th
 
 Tour k of a world is random_tour's with seed S + k; the mission runs with that seed too.
 --own-tours adds the world's own tour (config/waypoints/<world>.yaml). --docs writes the
-tables, with date, machine, commit and command, into FILE between the suite-bench
-markers. Exit status 0 when every target is met in every run, 1 otherwise.
+tables, with date, machine, commit and command (LF_BENCH_COMMAND when set, as
+tools/bench.sh sets it), into FILE between the suite-bench markers. Exit status 0 when
+every target is met in every run, 1 otherwise.
 """
 import argparse
 import datetime
@@ -103,7 +104,8 @@ def commit():
 
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
-    command = shlex.join(['tools/bench_suite.py'] + (sys.argv[1:] if argv is None else argv))
+    command = os.environ.get('LF_BENCH_COMMAND') or shlex.join(
+        ['tools/bench_suite.py'] + (sys.argv[1:] if argv is None else list(argv)))
     per_world, everything, lines = {}, [], []
     for world in args.worlds:
         runs = []
