@@ -21,7 +21,7 @@ settings=""
 for name in LF_TOURS LF_ROOMS LF_RTF LF_WORLDS; do
   if [[ -n "${!name:-}" ]]; then settings+="$name=${!name} "; fi
 done
-export LF_BENCH_COMMAND="${settings}make bench${*:+ (tools/bench.sh $*)}"
+if [[ $# -gt 0 ]]; then export LF_BENCH_COMMAND="${settings}bash tools/bench.sh $*"; else export LF_BENCH_COMMAND="${settings}make bench"; fi
 exec /usr/bin/python3 "$repo/tools/bench_suite.py" --tours "${LF_TOURS:-2}" \
   --rooms "${LF_ROOMS:-4}" --real-time-factor "${LF_RTF:-3}" --out "$out" \
   --docs "$repo/docs/benchmarks.md" "${worlds[@]}" "$@"
