@@ -1,0 +1,401 @@
+"""The follower's state machine: detect_follow, rotate_search, explore, stopped.
+
+detect_follow: every accepted detection feeds the tracker and the trail; the goal lies on
+  the leader's trail, following_distance short of it (at most lookahead ahead), facing
+  it. Too close: stand still, closer: back off. Within following distance and standing:
+  turn to face the leader. Driving, the leader more than view_limit off the camera's axis
+  and near: stop and turn towards it before the marker leaves the image. Marker lost: go
+  on towards the predicted leader for predict_limit, then, when it was farther than
+  view_turn_distance, to the trail's end (where the leader was last seen, facing where it
+  was heading); when the trail runs out, or after
+  lost_timeout without a detection, rotate_search; a leader lost within
+  view_turn_distance (turning on the spot, its marker edge-on) is faced (or backed away
+  from, when too near to see) and waited for near_wait first.
+rotate_search: turn in place towards where the leader was heading, up to search_angle
+  (time-capped), then explore.
+explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
+  or explore_timeout: rotate_search again.
+stopped: the tour ended and the follower caught up (or searched the last room in vain).
+A fresh detection returns to detect_follow from any mode at once. step() never blocks:
+time comes in with the inputs, so a unit test drives it with a fake clock.
+"""
+import math
+
+from leader_follower import goal_geometry as geo
+from leader_follower.following import viewing
+from leader_follower.following.tracker import LeaderTracker
+from leader_follower.following.trail import Trail
+from leader_follower.following.types import (
+    DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
+    STOPPED, CancelGoal, Exit, ModeChange, Note, SendGoal, Velocity)
+from leader_follower.freshness import detection_age, is_fresh
+from leader_follower.transforms import normalize_angle, yaw_of
+
+EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+
+
+class FollowerMachine:
+    def __init__(self, params, start_time):
+        self.params = p = params.validate()
+        self.mode = DETECT_FOLLOW
+        self.reason = 'starting: waiting up to %.1f s for the marker' % p.startup_grace
+        self.start_time = start_time
+        self.tracker = LeaderTracker(p.tracker_gate, p.max_leader_speed,
+                                     predict_limit=p.predict_limit)
+        self.trail = Trail(p.crumb_spacing, p.trail_reach)
+        self.last_stamp = None        # the latest detection stamp fed to the tracker
+        self.last_goal = None         # last goal sent (follow or explore)
+        self.last_goal_time = None
+        self.last_room = None         # last room of the tour, kept after the end
+        self.searched_last_room = False
+        self.explored_room = None     # the leader goal explore is driving to
+        self.explore_start = None
+        self._failed_at = None        # when explore's goal failed (retried after a pause)
+        self._search = None           # [start time, turned angle, previous yaw, direction]
+        self._last_note = None
+        self.end_time = None          # when the tour's end was first seen
+        self._to_trail_end = False    # the lost follower's goal is the trail's end
+        self._turning = False         # a view turn is under way (direct velocity)
+        self._turn_end = None         # when the latest view turn ended
+        self._out = []
+
+    @property
+    def last_leader(self):
+        return self.tracker.pose
+
+    def step(self, inputs):
+        """Commands for this tick (a list of following.types namedtuples)."""
+        self._out = []
+        if self.mode == STOPPED:
+            return self._out
+        goal = inputs.leader_goal
+        if goal is not None and not goal.ended:
+            self.last_room = goal
+        ended = inputs.mission_ended or (goal is not None and goal.ended)
+        p = self.params
+        if ended and self.end_time is None:
+            self.end_time = inputs.now
+        if ended and inputs.now - self.end_time > p.end_timeout:
+            seen = 'never seen' if self.last_leader is None or inputs.follower is None else \
+                'last seen %.2f m away' % geo.distance(inputs.follower, self.last_leader)
+            self._stop(inputs.nav, "the leader's tour ended %.0f s ago and the follower has not "
+                       'caught up (leader %s)' % (inputs.now - self.end_time, seen))
+            return self._out
+        seen = self._observe(inputs)
+        if inputs.follower is not None:
+            self.trail.prune(inputs.follower)
+        if seen:
+            self._seen(inputs, ended)
+        elif self.mode == DETECT_FOLLOW:
+            self._lost(inputs)
+        elif self.mode == ROTATE_SEARCH:
+            self._rotate(inputs, ended)
+        elif self.mode == EXPLORE:
+            self._explore(inputs, ended)
+        return self._out
+
+    def _observe(self, inputs):
+        """Feed a new detection to the tracker; True when a fresh one was accepted."""
+        stamp = inputs.detection_stamp
+        if inputs.leader is None or stamp is None or stamp == self.last_stamp:
+            return self.tracker.stamp is not None and \
+                is_fresh(self.tracker.stamp, inputs.now, self.params.freshness)
+        self.last_stamp = stamp
+        if not is_fresh(stamp, inputs.now, self.params.freshness):
+            return False
+        if not self.tracker.update(inputs.leader, stamp):
+            return False
+        self.trail.add(self.tracker.pose.x, self.tracker.pose.y)
+        return True
+
+    def _enter(self, mode, reason):
+        self._out.append(ModeChange(mode, self.mode, reason))
+        self.mode, self.reason = mode, reason
+
+    def _send(self, pose, now, reason):
+        self._out.append(SendGoal(pose, reason))
+        self.last_goal, self.last_goal_time = pose, now
+
+    def _cancel(self, nav, reason):
+        """Forget the goal; a finished one too, so the next tick's nav state is idle."""
+        if nav != NAV_IDLE:
+            self._out.append(CancelGoal(reason))
+        self.last_goal = None
+
+    def _turn_blocked(self, inputs):
+        return inputs.turn_clearance is not None and \
+            inputs.turn_clearance < self.params.min_turn_clearance
+
+    def _seen(self, inputs, ended):
+        follower = inputs.follower
+        self._to_trail_end, self._last_note = False, None
+        if self.mode != DETECT_FOLLOW:
+            age = detection_age(inputs.detection_stamp, inputs.now)
+            if self.mode == ROTATE_SEARCH:
+                self._out.append(Velocity(0.0, 0.0))
+            else:
+                self._cancel(inputs.nav, 'marker seen again')
+            self._enter(DETECT_FOLLOW, 'marker seen (image %.2f s old) during %s'
+                        % (age, self.mode))
+            self.trail.points = [self.trail.end()]   # the crumbs before the loss are stale
+        if follower is None:
+            return
+        leader = self.tracker.estimate(inputs.now)
+        gap = geo.distance(follower, leader)
+        if ended and gap <= self.params.catch_up_distance:
+            self._stop(inputs.nav, "the leader's tour has ended and the follower caught up "
+                       "with it (%.2f m apart)" % gap)
+            return
+        self._follow(inputs, leader, gap, ended)
+
+    def _face(self, inputs, leader, limit):
+        """Turn in place towards the leader when it is more than limit off the camera's
+        axis and the laser leaves room to turn; True while turning."""
+        p = self.params
+        error = viewing.bearing_error(inputs.follower, leader)
+        if self._turning:
+            limit = p.face_tolerance
+        if not viewing.needs_turn(error, limit) or self._turn_blocked(inputs):
+            if self._turning:
+                self._out.append(Velocity(0.0, 0.0))
+                self._turning, self._turn_end = False, inputs.now
+            return False
+        self._turning = True
+        self._out.append(Velocity(0.0, viewing.turn_rate(error, p.turn_gain, p.max_turn_speed)))
+        return True
+
+    def _follow(self, inputs, leader, gap, ended):
+        p, follower = self.params, inputs.follower
+        if gap < p.stop_distance:
+            self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
+            self._turning = False
+            backing = gap < p.backoff_distance and (
+                inputs.rear_clearance is None or inputs.rear_clearance >= p.min_backoff_clearance)
+            self._out.append(Velocity(-p.backoff_speed if backing else 0.0, 0.0))
+            return
+        if gap <= p.following_distance + p.goal_displacement:
+            if inputs.nav != NAV_ACTIVE:
+                self._face(inputs, leader, p.face_tolerance)
+            return
+        paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
+        if gap <= p.view_turn_distance and (self._turning or (
+                not paused and viewing.needs_turn(viewing.bearing_error(follower, leader),
+                                                  p.view_limit))):
+            if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
+                self._cancel(inputs.nav, 'turning towards the leader')
+            if self._face(inputs, leader, p.view_limit):
+                return
+        elif self._turning:
+            self._out.append(Velocity(0.0, 0.0))
+            self._turning = False
+        short = max(p.following_distance - p.speed_lead * self.tracker.speed(),
+                    p.stop_distance + p.goal_displacement)
+        goal = self.trail.goal(follower, leader, short, p.lookahead)
+        if goal is None or geo.distance(goal, follower) < p.goal_displacement:
+            return
+        if self.last_goal is not None and self.last_goal_time is not None:
+            if inputs.now - self.last_goal_time < p.min_goal_interval:
+                return
+            moved = geo.distance(goal, self.last_goal) >= p.goal_displacement or \
+                geo.heading_difference(goal, self.last_goal) >= p.goal_heading_change
+            # after the tour a reached goal that left the follower short is sent again, so
+            # that it comes within catch_up_distance and stops
+            settled = inputs.nav == NAV_ACTIVE or (inputs.nav == NAV_SUCCEEDED and not ended)
+            if not moved and settled:
+                return
+        self._send(goal, inputs.now, 'leader at (%.2f, %.2f), %.2f m away'
+                   % (leader.x, leader.y, gap))
+
+    def _lost(self, inputs):
+        p = self.params
+        age = self.tracker.age(inputs.now)
+        if age is None:
+            if inputs.now - self.start_time >= p.startup_grace:
+                self._start_search(inputs, 'no marker seen within %.1f s' % p.startup_grace)
+            return
+        if self._turning:
+            self._out.append(Velocity(0.0, 0.0))
+            self._turning = False
+        if age > p.lost_timeout:
+            self._start_search(inputs, 'marker lost: no detection for %.2f s > lost_timeout '
+                               '%.2f s' % (age, p.lost_timeout))
+            return
+        if inputs.follower is None:
+            return
+        if age <= p.predict_limit and not self._to_trail_end:
+            leader = self.tracker.estimate(inputs.now)
+            gap = geo.distance(inputs.follower, leader)
+            if gap > p.following_distance + p.goal_displacement:
+                self._follow(inputs, leader, gap, False)
+            return
+        self._follow_trail_to_end(inputs, age)
+
+    def _follow_trail_to_end(self, inputs, age):
+        """Drive along the trail to just short of where the leader was last seen, facing
+        where it was heading (following_distance short when it had stopped there); the
+        trail has run out when the follower is there or move_base cannot get it there."""
+        p, follower = self.params, inputs.follower
+        if not self._to_trail_end:
+            self._to_trail_end = True
+            end = self.trail.end()
+            short = p.following_distance if self.tracker.speed() < 0.05 else p.stop_distance
+            goal = None
+            # lost within view_turn_distance, the leader is most likely still near its last
+            # spot (turning, or just out of the image): a search turn finds it sooner
+            far = self.last_leader is not None and \
+                geo.distance(follower, self.last_leader) > p.view_turn_distance
+            if end is not None and far:
+                seen = geo.Pose2D(end[0], end[1], self.tracker.heading())
+                goal = self.trail.goal(follower, seen, short, math.inf)
+            if goal is not None and geo.distance(goal, follower) > p.trail_reach:
+                goal = goal._replace(yaw=self.tracker.heading())
+                self._send(goal, inputs.now, 'marker lost: along the trail to where the '
+                           'leader was last seen')
+                self._out.append(Note('marker lost %.2f s ago: driving along the trail to '
+                                      '(%.2f, %.2f), short of where the leader was last seen '
+                                      '(%.2f, %.2f)' % (age, goal.x, goal.y, end[0], end[1])))
+                return
+            self.last_goal = None
+        if self.last_goal is not None and inputs.nav == NAV_ACTIVE and \
+                geo.distance(self.last_goal, follower) > p.trail_reach:
+            return
+        seen = self.last_leader
+        if inputs.nav != NAV_FAILED and seen is not None and \
+                age <= p.predict_limit + p.near_wait and \
+                geo.distance(follower, seen) <= p.view_turn_distance:
+            # lost this near, the leader is most likely turning on the spot with its marker
+            # edge-on: face where it was for near_wait, it may show a face again
+            if self.last_goal is not None:
+                self._cancel(inputs.nav, 'waiting for the near leader')
+            if self._last_note != 'wait':
+                self._out.append(Note('marker lost %.2f s ago %.2f m away: facing where the '
+                                      'leader was' % (age, geo.distance(follower, seen))))
+                self._last_note = 'wait'
+            gap = geo.distance(follower, seen)
+            if gap < p.stop_distance + p.goal_displacement:
+                # too near to see it (the marker leaves the image's bottom): back away
+                clear = inputs.rear_clearance is None or \
+                    inputs.rear_clearance >= p.min_backoff_clearance
+                self._turning = False
+                self._out.append(Velocity(-p.backoff_speed if clear else 0.0, 0.0))
+            else:
+                self._face(inputs, seen, p.face_tolerance)
+            return
+        why = 'could not drive to its end' if inputs.nav == NAV_FAILED else 'at its end'
+        self._start_search(inputs, "marker lost %.2f s ago and the leader's trail ran out "
+                           '(%s)' % (age, why))
+
+    def _start_search(self, inputs, reason):
+        self._cancel(inputs.nav, reason)
+        self._turning = self._to_trail_end = False
+        direction = 1.0
+        seen = self.last_leader
+        if seen is not None and inputs.follower is not None:
+            direction = viewing.search_direction(inputs.follower, seen, self.tracker.heading())
+        yaw = inputs.follower.yaw if inputs.follower is not None else None
+        self._search = [inputs.now, 0.0, yaw, direction]
+        self._enter(ROTATE_SEARCH, reason)
+        if not self._turn_blocked(inputs):
+            self._out.append(Velocity(0.0, direction * self.params.search_speed))
+
+    def _rotate(self, inputs, ended):
+        p = self.params
+        start, turned, previous, direction = self._search
+        if inputs.follower is not None:
+            if previous is not None:
+                turned += abs(normalize_angle(inputs.follower.yaw - previous))
+            previous = inputs.follower.yaw
+        self._search = [start, turned, previous, direction]
+        time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
+        timed_out = inputs.now - start >= time_limit
+        blocked = self._turn_blocked(inputs)
+        if turned < p.search_angle and not timed_out and not blocked:
+            self._out.append(Velocity(0.0, direction * p.search_speed))
+            return
+        self._out.append(Velocity(0.0, 0.0))
+        if blocked:
+            how = 'could not turn in place (an obstacle %.2f m from the centre) after %.2f rad' \
+                % (inputs.turn_clearance, turned)
+        elif timed_out:
+            how = 'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
+        else:
+            how = 'turned %.2f rad' % turned
+        if ended and (self.searched_last_room or self.last_room is None):
+            self._stop(inputs.nav, "the leader's tour has ended; the follower %s at the last "
+                       "room without seeing the marker" % how)
+            return
+        if self.last_room is None:
+            self._search_again(inputs, 'no marker after rotate&search and no /leader_goal yet')
+            return
+        goal = self._explore_goal(inputs.follower)
+        if goal is None:
+            self.searched_last_room = ended
+            self._search_again(inputs, 'no marker after rotate&search at room %s'
+                               % self.last_room.room)
+            return
+        self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
+                    % (how, self.last_room.room))
+        self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
+        self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _search_again(self, inputs, why):
+        text = why + ': searching again'
+        if text != self._last_note:
+            self._out.append(Note(text))
+        self._last_note = text
+        self._search = [inputs.now, 0.0, self._search[2], self._search[3]]
+
+    def _explore_goal(self, follower):
+        """Short of the leader's goal by following_distance, facing it; when the follower
+        is already there, short of where the leader was last seen; None when near both."""
+        x, y, _, qx, qy, qz, qw = self.last_room.pose
+        room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
+        if follower is None:
+            return room
+        p = self.params
+        near = p.following_distance + p.goal_displacement
+        if geo.distance(follower, room) > near:
+            return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
+        seen = self.last_leader
+        if seen is not None and geo.distance(follower, seen) > near:
+            return geo.follow_goal(follower, seen, p.following_distance, 'line_of_sight')
+        return None
+
+    def _explore(self, inputs, ended):
+        room = self.last_room.room
+        if self.last_room != self.explored_room:
+            self.explored_room, self.explore_start = self.last_room, inputs.now
+            self._failed_at = None
+            goal = self._explore_goal(inputs.follower)
+            if goal is not None:
+                self._send(goal, inputs.now, "the leader's goal changed to room %s" % room)
+            else:
+                self.searched_last_room = ended
+                self._start_search(inputs, "already near room %s, the leader's new goal" % room)
+        elif inputs.nav == NAV_SUCCEEDED:
+            self.searched_last_room = ended
+            self._start_search(inputs, 'reached room %s without seeing the marker' % room)
+        elif inputs.now - self.explore_start > self.params.explore_timeout:
+            self._start_search(inputs, 'explore to room %s took longer than explore_timeout '
+                               '%.0f s' % (room, self.params.explore_timeout))
+        elif inputs.nav in (NAV_FAILED, NAV_IDLE):
+            # move_base refused or gave up (e.g. the follower is pressed against an
+            # obstacle): send the goal again after a pause rather than flip modes each tick
+            if self._failed_at is None:
+                self._failed_at = inputs.now
+                self._out.append(Note('explore goal to room %s failed: trying again in %.0f s'
+                                      % (room, EXPLORE_RETRY)))
+            elif inputs.now - self._failed_at >= EXPLORE_RETRY:
+                self._failed_at = None
+                goal = self._explore_goal(inputs.follower)
+                if goal is None:
+                    self._start_search(inputs, 'explore goal to room %s failed and the follower '
+                                       'is near it' % room)
+                else:
+                    self._send(goal, inputs.now, 'explore to room %s again' % room)
+
+    def _stop(self, nav, reason):
+        self._cancel(nav, reason)
+        self._out.append(Velocity(0.0, 0.0))
+        self._enter(STOPPED, reason)
+        self._out.append(Exit('follower: %s; stopping' % reason))
