@@ -46,7 +46,9 @@ base_frame: follower_tf/base_footprint
 marker_frame: fiducial_marker           # child frame from fiducial_broadcaster
 move_base_action: /follower/move_base
 robot: follower              # the follower's namespace: /<robot>/mode, /<robot>/<cmd_vel_topic>
-cmd_vel_topic: cmd_vel       # the follower's own velocity commands (relative: /<robot>/...)
+cmd_vel_topic: cmd_vel_request  # the follower's own velocity commands (relative: /<robot>/...);
+                               # move_base checks them against the footprint, then forwards
+                               # them to cmd_vel
 rate: 10.0                   # (Hz, sim time) state machine ticks
 scan_topic: /follower/scan   # laser for the turn/back-off clearance checks; '' disables them
 server_timeout: 30.0         # wait this long for move_base at start (then goals wait)

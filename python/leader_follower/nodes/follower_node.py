@@ -18,7 +18,7 @@ from leader_follower.following.types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, N
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FollowerMode, MissionState
-from leader_follower.nodes.common import dataclass_params, main_exit, private
+from leader_follower.nodes.common import dataclass_params, guarded, main_exit, private
 from leader_follower.transforms import quaternion_from_yaw
 
 HEADING_SOURCES = ('marker', 'tf')
@@ -57,19 +57,20 @@ class FollowerNode:
         # errors about transitions of the goal it dropped.
         self.client = actionlib.ActionClient(action, MoveBaseAction)
         robot = private('robot', 'follower', where)
-        cmd_vel = private('cmd_vel_topic', 'cmd_vel', where)
+        cmd_vel = private('cmd_vel_topic', 'cmd_vel_request', where)
         if not cmd_vel:
-            raise ValueError("follower: ~cmd_vel_topic = '': name a topic (e.g. cmd_vel)")
+            raise ValueError("follower: ~cmd_vel_topic = '': name a topic (e.g. cmd_vel_request)")
         cmd_vel = cmd_vel if cmd_vel.startswith('/') else '/%s/%s' % (robot, cmd_vel)
         self.cmd_pub = rospy.Publisher(cmd_vel, Twist, queue_size=1)
         self.mode_pub = rospy.Publisher('/%s/mode' % robot, FollowerMode, queue_size=1,
                                         latch=True)
         self.mission_ended = False
-        rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
+        rospy.Subscriber('/leader/mission_state', MissionState,
+                         guarded(self.on_mission_state, where))
         self.turn_clearance = self.rear_clearance = None
         scan_topic = private('scan_topic', '/follower/scan', where)
         if scan_topic:
-            rospy.Subscriber(scan_topic, LaserScan, self.on_scan, queue_size=1)
+            rospy.Subscriber(scan_topic, LaserScan, guarded(self.on_scan, where), queue_size=1)
         self.handle = None
         self.reported = None          # the failed goal handle already logged
         self.leader = None
@@ -85,7 +86,7 @@ class FollowerNode:
         self.machine = FollowerMachine(self.params, rospy.get_time())
         self.publish_mode(self.machine.mode, self.machine.reason)
         rospy.loginfo('follower: mode %s: %s', self.machine.mode, self.machine.reason)
-        rospy.Timer(rospy.Duration(1.0 / self.rate), self.tick, reset=True)
+        rospy.Timer(rospy.Duration(1.0 / self.rate), guarded(self.tick, 'follower'), reset=True)
         rospy.spin()
         return 0
 
