@@ -52,6 +52,7 @@
   <exec_depend>ffmpeg</exec_depend>
   <exec_depend>topic_tools</exec_depend>
   <exec_depend>python3-pil</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
   <exec_depend>roslaunch</exec_depend>
 
   <test_depend>rostest</test_depend>

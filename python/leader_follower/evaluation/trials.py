@@ -23,10 +23,15 @@ def flatten(metrics, prefix=''):
     return out
 
 
+def is_success(metrics):
+    """A run succeeded when its evaluator ended with exit status 0."""
+    return bool(metrics) and metrics.get('exit_status') == 0
+
+
 def aggregate(runs):
-    """runs: metrics dicts (None for a run without metrics). Returns
+    """runs: metrics dicts (None for a run without metrics: outcome 'error'). Returns
     (outcome counts, {metric: (mean, min, max, count)}) over the runs that have the metric."""
-    outcomes = collections.Counter((run or {}).get('outcome', 'failed') for run in runs)
+    outcomes = collections.Counter((run or {}).get('outcome', 'error') for run in runs)
     values = collections.defaultdict(list)
     for run in runs:
         for name, value in flatten(run or {}).items():
