@@ -90,3 +90,28 @@ def test_a_run_whose_worker_is_killed_is_retried_on_another(cluster, tmp_path):
     assert 'lost its worker, retrying' in printed
     port = int(re.search(r'roslaunch -p (\d+)', log.read_text()).group(1))
     _wait_for(lambda: port_free(port, '127.0.0.1'), 40, 'end of the lost run')
+
+
+def test_ctrl_c_stops_the_runs_left_and_writes_the_table_of_those_ended(cluster, tmp_path):
+    local, _ = cluster
+    out = tmp_path / 'interrupted'
+    process = _run_trials(local.scheduler_address, out, '--runs', '3', '--timeout', '90',
+                          '--base-port', '12181', '--launch', 'eval_trial_standin.launch')
+    try:
+        last = out / 'run_2' / 'launch.log'
+        _wait_for(last.exists, 120, 'launch of run 2')
+        process.send_signal(signal.SIGINT)
+        printed, _ = process.communicate(timeout=90)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    assert process.returncode == 130, printed
+    summary = json.loads((out / 'trials.json').read_text())
+    ended = [run for run in summary['runs'] if run['outcome'] != 'cancelled']
+    assert summary['interrupted'] and 1 <= len(ended) <= 2
+    assert summary['outcomes'] == {'completed': len(ended)}
+    (stopped,) = [run for run in summary['runs'] if run['run'] == 2]
+    assert stopped['outcome'] == 'cancelled' and stopped['worker'] is not None
+    assert f'interrupted: {len(ended)} of 3 runs ended' in (out / 'trials.txt').read_text()
+    port = int(re.search(r'roslaunch -p (\d+)', last.read_text()).group(1))
+    _wait_for(lambda: port_free(port, '127.0.0.1'), 40, 'end of the stopped run')

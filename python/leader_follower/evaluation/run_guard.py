@@ -30,18 +30,25 @@ def stop_group(process, grace):
 
 def main(argv):
     grace, command = float(argv[0]), argv[1:]
-    child = subprocess.Popen(command, stdin=subprocess.DEVNULL, start_new_session=True)
+    children = []
+
+    def stop(*_):
+        threading.Thread(target=stop_group, args=(children[0], grace), daemon=True).start()
+
+    # Handlers before the child starts, so that it begins with the default ones even when
+    # this process was started with SIGINT ignored (a worker of run_trials' LocalCluster).
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, stop)
+    children.append(subprocess.Popen(command, stdin=subprocess.DEVNULL,
+                                     start_new_session=True))
 
     def stop_when_stdin_closes():
         while os.read(0, 4096):   # unbuffered: no lock held at interpreter shutdown
             pass
-        stop_group(child, grace)
+        stop_group(children[0], grace)
 
     threading.Thread(target=stop_when_stdin_closes, daemon=True).start()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: threading.Thread(
-            target=stop_group, args=(child, grace), daemon=True).start())
-    status = child.wait()
+    status = children[0].wait()
     return 128 - status if status < 0 else status
 
 

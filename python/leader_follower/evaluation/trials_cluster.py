@@ -5,6 +5,7 @@ reasons; Ctrl-C stops the running runs, cancels the queued ones and returns what
 import dataclasses
 import logging
 import queue
+import signal
 import time
 import uuid
 
@@ -20,9 +21,14 @@ def open_cluster(scheduler, parallel):
     from distributed import Client, LocalCluster
     if scheduler:
         return Client(scheduler, timeout=30), None
-    cluster = LocalCluster(n_workers=parallel, threads_per_worker=1, processes=True,
-                           host='127.0.0.1', dashboard_address='127.0.0.1:0',
-                           silence_logs=logging.ERROR)
+    # The workers start with SIGINT ignored: Ctrl-C is for run_trials, which stops them.
+    handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        cluster = LocalCluster(n_workers=parallel, threads_per_worker=1, processes=True,
+                               host='127.0.0.1', dashboard_address='127.0.0.1:0',
+                               silence_logs=logging.ERROR)
+    finally:
+        signal.signal(signal.SIGINT, handler)
     return Client(cluster), cluster
 
 
@@ -193,6 +199,8 @@ class TrialsOnCluster:
                               'have not ended (Ctrl-C again to leave them)')
         try:
             self.stop_event.set()
+            while not self.events.empty():
+                self._started(self.events.get())
             self.client.cancel([run.future for run in waiting if not run.started])
             deadline = time.monotonic() + STOP_WAIT
             while time.monotonic() < deadline and not all(
@@ -200,14 +208,17 @@ class TrialsOnCluster:
                 time.sleep(0.5)
         except KeyboardInterrupt:
             pass
-        self.client.cancel([run.future for run in waiting])
         for run in waiting:
-            if run.result is None:
-                run.result = {'run': run.spec.index, 'seed': run.spec.seed,
-                              'combination': run.spec.combination, 'outcome': 'cancelled',
-                              'reason': 'stopped: run_trials was interrupted',
-                              'attempts': run.attempts, 'metrics': None}
-                if run.future.status == 'finished':
-                    stopped = run.future.result()
-                    run.result.update({k: v for k, v in stopped.items() if k != 'metrics'},
-                                      outcome='cancelled')
+            ended = run.future.result() if run.future.status == 'finished' else {}
+            if ended.get('reason', 'stopped') is None:   # it ended before it was stopped
+                run.result = dict(ended, attempts=run.attempts)
+                continue
+            where = run.started or {}
+            run.result = {'worker': where.get('worker'), 'host': where.get('host'),
+                          'worker_address': where.get('address')}
+            run.result.update({k: v for k, v in ended.items() if k != 'metrics'})
+            run.result.update({'run': run.spec.index, 'seed': run.spec.seed,
+                               'combination': run.spec.combination, 'outcome': 'cancelled',
+                               'reason': 'stopped: run_trials was interrupted',
+                               'attempts': run.attempts, 'metrics': None})
+        self.client.cancel([run.future for run in waiting])

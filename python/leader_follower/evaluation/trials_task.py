@@ -90,7 +90,7 @@ def claim_folder(spec, key):
 
 
 def _worker():
-    """(worker name, address, host name), or local names outside a Dask worker."""
+    """(worker name, address, host name, worker), or local names outside a Dask worker."""
     try:
         from distributed import get_worker
         worker = get_worker()
@@ -128,6 +128,11 @@ def run_task(spec, key=''):
         worker.log_event(spec.session, {'event': 'start', 'key': key, 'worker': name,
                                         'address': address, 'host': host,
                                         'label': spec.label, 'time': time.time()})
+    if _stop_requested(spec, worker):
+        return {'run': spec.index, 'seed': spec.seed, 'combination': spec.combination,
+                'worker': name, 'worker_address': address, 'host': host,
+                'reason': 'stopped: run_trials was interrupted', 'outcome': 'cancelled',
+                'metrics': None}
     folder = claim_folder(spec, key)
     with reserved_port(spec.base_port, ros_ip) as port:
         env = dict(os.environ, ROS_MASTER_URI=f'http://{ros_ip}:{port}', ROS_IP=ros_ip,
