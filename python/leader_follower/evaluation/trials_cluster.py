@@ -20,7 +20,7 @@ def open_cluster(scheduler, parallel):
     """(client, local cluster or None)."""
     from distributed import Client, LocalCluster
     if scheduler:
-        return Client(scheduler, timeout=30), None
+        return Client(scheduler, timeout=15), None
     # The workers start with SIGINT ignored: Ctrl-C is for run_trials, which stops them.
     handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
@@ -75,6 +75,7 @@ class TrialsOnCluster:
         self.progress = progress
         self.events = queue.Queue()
         self.stop_event = Event(f'{self.session}-stop', client=client)
+        self.stopping = False
         self.began = time.monotonic()
 
     def slots(self):
@@ -146,8 +147,7 @@ class TrialsOnCluster:
             result, reason, started = None, 'cancelled', run.started
         else:
             result, reason, started = None, _reason_of_error(future), run.started
-        stopping = self.stop_event.is_set()
-        if reason is None or stopping or reason == 'cancelled':
+        if reason is None or self.stopping or reason == 'cancelled':
             self._final(run, result, None if result else reason)
             return
         self._attempt_over(run, started, reason)
@@ -197,6 +197,7 @@ class TrialsOnCluster:
         waiting = [run for run in self.runs if run.result is None]
         self.progress.message(f'[run_trials] interrupted: stopping {len(waiting)} runs that '
                               'have not ended (Ctrl-C again to leave them)')
+        self.stopping = True
         try:
             self.stop_event.set()
             while not self.events.empty():

@@ -90,8 +90,12 @@ def parse_args(argv):
 def launch_path(args):
     if '/' in args.launch:
         return args.launch
+    import roslaunch.core
     import roslaunch.rlutil
-    return roslaunch.rlutil.resolve_launch_arguments([args.package, args.launch])[0]
+    try:
+        return roslaunch.rlutil.resolve_launch_arguments([args.package, args.launch])[0]
+    except roslaunch.core.RLException as error:
+        raise sweep.SweepError(f'--launch {args.launch}: {error}') from None
 
 
 def declared_args(path):
@@ -100,7 +104,10 @@ def declared_args(path):
 
 def package_path(args):
     import rospkg
-    return rospkg.RosPack().get_path(args.package)
+    try:
+        return rospkg.RosPack().get_path(args.package)
+    except rospkg.ResourceNotFound:
+        raise sweep.SweepError(f'--package {args.package}: no such package') from None
 
 
 def _spec(args, index, seed, combination='', launch_args=(), tour=None):
