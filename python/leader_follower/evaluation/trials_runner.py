@@ -34,6 +34,7 @@ from leader_follower.evaluation.trials_task import RunSpec
 from leader_follower.machine_info import cpu_model
 
 WORLD_ARG, TOUR_ARG = 'world', 'waypoints'
+WORKER_WAIT = 60.0   # s for the first worker of --scheduler
 
 
 def parse_args(argv):
@@ -190,6 +191,11 @@ def describe_cluster(client):
     return f'Dask scheduler {client.scheduler.address}, {len(workers)} workers ({names})'
 
 
+def workers_used(scheduler, results):
+    names = sorted({f"{r['host']}/{r['worker']}" for r in results if r.get('host')})
+    return f"Dask scheduler {scheduler}, runs on {len(names)} workers ({', '.join(names)})"
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parse_args(argv)
@@ -207,6 +213,13 @@ def main(argv=None):
         print(f'run_trials: --scheduler {args.scheduler}: {error}', file=sys.stderr)
         return 2
     try:
+        try:
+            client.wait_for_workers(1, timeout=WORKER_WAIT)
+        except TimeoutError:
+            print(f'run_trials: --scheduler {args.scheduler}: no worker within '
+                  f'{WORKER_WAIT:g} s', file=sys.stderr)
+            return 2
+        scheduler = client.scheduler.address
         cluster = describe_cluster(client)
         print(f'[run_trials] {len(specs)} runs in {len(groups)} combination(s) on {cluster}, '
               f'into {os.path.abspath(args.out)}', flush=True)
@@ -222,6 +235,7 @@ def main(argv=None):
         if local is not None:
             local.close()
     wall = time.monotonic() - began
+    cluster = workers_used(scheduler, [run.result for run in runs])
     results = iter(run.result for run in runs)
     rows, texts = [], []
     for combination, group in groups:
