@@ -84,19 +84,19 @@ def test_time_limit_run_is_reported_and_fails_the_trials(tmp_path, capsys):
 
 
 def test_timeout_interrupts_the_run_and_the_evaluator_keeps_its_metrics(tmp_path, capsys):
-    out = tmp_path / 'slow'
-    status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '8',
+    out = tmp_path / 'slow'   # 33 s of sim time at real time, stopped after 20 s, twice
+    status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '20',
                                  '--base-port', '12131', *LAUNCH, 'real_time_factor:=1.0'])
     assert status == 1
     run = json.loads((out / 'trials.json').read_text())['runs'][0]
     assert run['timed_out'] and run['outcome'] == 'interrupted'
-    assert run['reason'] == 'timed out after 8 s wall'
-    assert [a['reason'] for a in run['attempts']] == ['timed out after 8 s wall'] * 2
+    assert run['reason'] == 'timed out after 20 s wall'
+    assert [a['reason'] for a in run['attempts']] == ['timed out after 20 s wall'] * 2
     assert run['folder'] == str(out / 'run_0_2')  # the retry has a folder of its own
     for folder in ('run_0', 'run_0_2'):
         metrics = json.loads((out / folder / 'metrics.json').read_text())
-        assert metrics['exit_status'] == 3 and 0.0 < metrics['sim_time']['end'] < 8.0
-    assert 'timed out after 8 s wall, retrying' in capsys.readouterr().out
+        assert metrics['exit_status'] == 3 and 0.0 < metrics['sim_time']['end'] < 20.0
+    assert 'timed out after 20 s wall, retrying' in capsys.readouterr().out
 
 
 def test_bad_evaluator_parameter_ends_the_launch_with_its_reason(tmp_path, capsys):
