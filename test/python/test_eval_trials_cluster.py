@@ -109,7 +109,10 @@ def test_ctrl_c_stops_the_runs_left_and_writes_the_table_of_those_ended(cluster,
     summary = json.loads((out / 'trials.json').read_text())
     ended = [run for run in summary['runs'] if run['outcome'] != 'cancelled']
     assert summary['interrupted'] and 1 <= len(ended) <= 2
-    assert summary['outcomes'] == {'completed': len(ended)}
+    assert sum(summary['outcomes'].values()) == len(ended)
+    for run in ended:
+        metrics = json.loads((out / f"run_{run['run']}" / 'metrics.json').read_text())
+        assert metrics['exit_status'] == 0 and run['outcome'] == metrics['outcome']
     (stopped,) = [run for run in summary['runs'] if run['run'] == 2]
     assert stopped['outcome'] == 'cancelled' and stopped['worker'] is not None
     assert f'interrupted: {len(ended)} of 3 runs ended' in (out / 'trials.txt').read_text()
