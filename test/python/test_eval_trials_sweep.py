@@ -7,7 +7,7 @@ import types
 import pytest
 import yaml
 
-from leader_follower.evaluation import sweep, trials_runner
+from leader_follower.evaluation import sweep, sweep_rank, trials_runner
 from leader_follower.evaluation.trials_progress import Progress, format_duration, time_left
 from leader_follower.evaluation.trials_task import _command
 
@@ -145,17 +145,17 @@ def _table(all_reached, collisions, p95, tracked, final):
 
 def test_combinations_rank_on_the_targets_met_then_the_runs_that_succeeded():
     rows = [{'name': 'far', 'runs': 3, 'succeeded': 3,
-             'targets': sweep.targets_met(_table(1.0, 2.0, 1.7, 0.95, 0.9))},
+             'targets': sweep_rank.targets_met(_table(1.0, 2.0, 1.7, 0.95, 0.9))},
             {'name': 'near', 'runs': 3, 'succeeded': 2,
-             'targets': sweep.targets_met(_table(1.0, 0.0, 1.4, 0.92, 0.8))},
+             'targets': sweep_rank.targets_met(_table(1.0, 0.0, 1.4, 0.92, 0.8))},
             {'name': 'nearer', 'runs': 3, 'succeeded': 3,
-             'targets': sweep.targets_met(_table(1.0, 0.0, 1.45, 0.91, 0.7))},
-            {'name': 'empty', 'runs': 3, 'succeeded': 0, 'targets': sweep.targets_met({})}]
-    assert [row['name'] for row in sweep.rank(rows)] == ['nearer', 'near', 'far', 'empty']
+             'targets': sweep_rank.targets_met(_table(1.0, 0.0, 1.45, 0.91, 0.7))},
+            {'name': 'empty', 'runs': 3, 'succeeded': 0, 'targets': sweep_rank.targets_met({})}]
+    assert [row['name'] for row in sweep_rank.rank(rows)] == ['nearer', 'near', 'far', 'empty']
     far = rows[0]['targets']
     assert far['0 collisions'] == (2.0, False)
     assert far['P95 distance, leader moving <= 1.5 m'] == (1.7, False)
-    lines = sweep.format_summary(rows).splitlines()
+    lines = sweep_rank.format_summary(rows).splitlines()
     assert lines[2].startswith('| 1 | nearer | 3/3 | 5/5 | 1.00 | 0.00 | 1.45 | 0.91 | 0.70 |')
     assert '| 3 | far | 3/3 | 3/5 | 1.00 | 2.00 ! | 1.70 ! |' in lines[4]
     assert lines[5] == '| 4 | empty | 0/3 | 0/5 | - | - | - | - | - |'

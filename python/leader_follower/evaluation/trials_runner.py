@@ -26,7 +26,7 @@ import xml.etree.ElementTree as ElementTree
 
 import yaml
 
-from leader_follower.evaluation import sweep
+from leader_follower.evaluation import sweep, sweep_rank
 from leader_follower.evaluation.summary import write_atomic, write_json
 from leader_follower.evaluation.trials import aggregate, format_aggregate, is_success
 from leader_follower.evaluation.trials_progress import Progress
@@ -245,9 +245,9 @@ def main(argv=None):
         texts.append(text)
         rows.append({'name': combination.name if combination else 'trials', 'runs': len(mine),
                      'succeeded': sum(is_success(r['metrics']) for r in mine),
-                     'targets': sweep.targets_met(table)})
+                     'targets': sweep_rank.targets_met(table)})
     if args.sweep:
-        summary = sweep.format_summary(rows)
+        summary = sweep_rank.format_summary(rows)
         write_atomic(os.path.join(args.out, 'sweep.txt'),
                      f'command: {command}\nmachine: {machine()}\ncluster: {cluster}\n'
                      f'total wall time: {wall:.1f} s\n\n{summary}\n')
@@ -256,7 +256,7 @@ def main(argv=None):
             'ranking': [{'name': r['name'], 'runs': r['runs'], 'succeeded': r['succeeded'],
                          'targets': {k: {'value': v, 'met': m}
                                      for k, (v, m) in r['targets'].items()}}
-                        for r in sweep.rank(rows)]})
+                        for r in sweep_rank.rank(rows)]})
         texts.append(summary)
     print('\n\n'.join(texts), flush=True)
     if interrupted:
