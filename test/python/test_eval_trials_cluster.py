@@ -85,6 +85,7 @@ def test_a_run_whose_worker_is_killed_is_retried_on_another(cluster, tmp_path):
     (run,) = json.loads((out / 'trials.json').read_text())['runs']
     assert [a['reason'] for a in run['attempts']] == ['lost its worker']
     assert run['attempts'][0]['address'] == victim != run['worker_address']
+    assert run['attempts'][0]['worker'] in ('0', '1')   # the LocalCluster's worker names
     assert run['reason'] is None and run['folder'] == str(out / 'run_0_2')
     assert json.loads((out / 'run_0_2' / 'metrics.json').read_text())['exit_status'] == 0
     assert 'lost its worker, retrying' in printed

@@ -126,7 +126,7 @@ class TrialsOnCluster:
                 run.future.cancel()
                 self._final(run, None)
                 return
-        run.started = event
+        run.started = dict(event, worker=event.get('name'))  # the scheduler's 'worker': address
 
     def _attempt_over(self, run, started, reason):
         where = started or {}

@@ -54,7 +54,8 @@ def port_free(port, host):
 
 @contextlib.contextmanager
 def reserved_port(base_port, host):
-    """A port that is free on this machine and locked against the other runs here."""
+    """(port, lock file descriptor): a port that is free on this machine and locked against
+    the other runs here, for as long as a process holds the descriptor."""
     os.makedirs(PORT_LOCKS, exist_ok=True)
     for port in range(base_port, min(base_port + PORT_SPAN, 65536)):
         with open(os.path.join(PORT_LOCKS, f'{port}.lock'), 'a') as lock:
@@ -63,7 +64,7 @@ def reserved_port(base_port, host):
             except OSError:
                 continue
             if port_free(port, host):
-                yield port
+                yield port, lock.fileno()
                 return
     raise RuntimeError(f'no free port in {base_port}..{base_port + PORT_SPAN - 1}')
 
@@ -125,7 +126,7 @@ def run_task(spec, key=''):
     name, address, host, worker = _worker()
     ros_ip = os.environ.get('ROS_IP', '127.0.0.1')
     if worker is not None and spec.session:
-        worker.log_event(spec.session, {'event': 'start', 'key': key, 'worker': name,
+        worker.log_event(spec.session, {'event': 'start', 'key': key, 'name': name,
                                         'address': address, 'host': host,
                                         'label': spec.label, 'time': time.time()})
     if _stop_requested(spec, worker):
@@ -134,13 +135,13 @@ def run_task(spec, key=''):
                 'reason': 'stopped: run_trials was interrupted', 'outcome': 'cancelled',
                 'metrics': None}
     folder = claim_folder(spec, key)
-    with reserved_port(spec.base_port, ros_ip) as port:
+    with reserved_port(spec.base_port, ros_ip) as (port, lock):
         env = dict(os.environ, ROS_MASTER_URI=f'http://{ros_ip}:{port}', ROS_IP=ros_ip,
                    ROS_HOSTNAME=ros_ip, ROS_HOME=os.path.join(folder, 'ros_home'))
         env.pop('ROS_NAMESPACE', None)
         command = _command(spec, port, folder)
         began = time.monotonic()
-        status, ended_by = _launch(spec, command, env, folder, worker)
+        status, ended_by = _launch(spec, command, env, folder, worker, lock)
     wall = time.monotonic() - began
     metrics = None
     with contextlib.suppress(OSError, ValueError):
@@ -158,14 +159,17 @@ def run_task(spec, key=''):
             'outcome': (metrics or {}).get('outcome', 'error'), 'metrics': metrics}
 
 
-def _launch(spec, command, env, folder, worker):
-    """Runs the launch under run_guard; returns (exit status, None | 'timeout' | 'stop')."""
+def _launch(spec, command, env, folder, worker, lock):
+    """Runs the launch under run_guard; returns (exit status, None | 'timeout' | 'stop').
+    The guard holds the port's lock too, so that a launch outliving a lost worker keeps
+    its port from the next run of this machine until it has stopped."""
     guard = [sys.executable, '-m', 'leader_follower.evaluation.run_guard', str(GRACE)]
     with open(os.path.join(folder, 'launch.log'), 'w') as log:
         log.write(shlex.join(command) + '\n')
         log.flush()
         process = subprocess.Popen(guard + command, env=env, stdout=log,
-                                   stderr=subprocess.STDOUT, stdin=subprocess.PIPE)
+                                   stderr=subprocess.STDOUT, stdin=subprocess.PIPE,
+                                   pass_fds=(lock,))
         deadline = time.monotonic() + spec.timeout
         ended_by = None
         while True:
