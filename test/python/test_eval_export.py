@@ -120,7 +120,7 @@ def test_recorded_evaluator_summary_wins_over_a_lossy_bag(tmp_path, capsys):
 
     stream = synthetic.events(pose_rate=20.0)
     config = EvaluatorConfig(target_band=(0.8, 1.2))
-    summary = {'outcome': 'completed', 'parameters': {**vars(config), 'target_band': [0.8, 1.2]},
+    summary = {'outcome': 'succeeded', 'parameters': {**vars(config), 'target_band': [0.8, 1.2]},
                **compute_metrics(synthetic.fill_log(RunLog(), stream), config, 34.0, 9.0)}
     path = str(tmp_path / 'lossy.bag')
     with rosbag.Bag(path, 'w') as bag:

@@ -40,7 +40,9 @@ def test_launch_arguments_mix_with_options_and_the_last_value_wins():
 
 def test_bad_arguments_are_refused(capsys):
     for argv in (['--runs', '0'], ['--base-port', '80'], ['--launch', '/no/such.launch'],
-                 ['seed=3']):
+                 ['--timeout', '0'], ['--retries', '-1'], ['--scheduler', 'host:8786'],
+                 ['--parallel', '2', '--scheduler', 'tcp://127.0.0.1:8786'],
+                 ['--sweep', '/no/such.yaml'], ['seed=3']):
         with pytest.raises(SystemExit) as stop:
             trials_runner.parse_args(argv)
         assert stop.value.code == 2
@@ -53,13 +55,14 @@ LAUNCH = ['--launch', 'eval_trial_standin.launch']
 def test_two_parallel_runs_on_their_own_masters(tmp_path, capsys):
     out = tmp_path / 'trials'
     status = trials_runner.main(['--runs', '2', '--parallel', '2', '--out', str(out),
-                                 '--timeout', '90', '--base-port', '11731', *LAUNCH])
+                                 '--timeout', '90', '--base-port', '12111', *LAUNCH])
     printed = capsys.readouterr().out
     assert status == 1, printed  # the scripted run has a wall collision: failed, not succeeded
     summary = json.loads((out / 'trials.json').read_text())
     assert summary['outcomes'] == {'failed': 2}
     ports = sorted(r['port'] for r in summary['runs'])
-    assert ports[0] >= 11731 and ports[0] < ports[1]  # busy ports are skipped
+    assert ports[0] >= 12111 and ports[0] < ports[1]  # each run has its own master
+    assert all(r['host'] and r['worker'] is not None for r in summary['runs'])
     rooms = summary['aggregate']['rooms.reached']
     assert rooms['mean'] == rooms['min'] == rooms['max'] == 2.0
     assert summary['aggregate']['real_time_factor']['min'] > 1.0
@@ -72,7 +75,7 @@ def test_two_parallel_runs_on_their_own_masters(tmp_path, capsys):
 def test_time_limit_run_is_reported_and_fails_the_trials(tmp_path, capsys):
     out = tmp_path / 'limited'
     status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '60',
-                                 '--base-port', '11741', *LAUNCH, 'time_limit:=5'])
+                                 '--base-port', '12121', *LAUNCH, 'time_limit:=5'])
     assert status == 1
     metrics = json.loads((out / 'run_0' / 'metrics.json').read_text())
     assert metrics['outcome'] == 'time_limit' and metrics['exit_status'] == 2
@@ -81,21 +84,26 @@ def test_time_limit_run_is_reported_and_fails_the_trials(tmp_path, capsys):
 
 
 def test_timeout_interrupts_the_run_and_the_evaluator_keeps_its_metrics(tmp_path, capsys):
-    out = tmp_path / 'slow'
-    status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '8',
-                                 '--base-port', '11751', *LAUNCH, 'real_time_factor:=1.0'])
+    out = tmp_path / 'slow'   # 33 s of sim time at real time, stopped after 20 s, twice
+    status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '20',
+                                 '--base-port', '12131', *LAUNCH, 'real_time_factor:=1.0'])
     assert status == 1
     run = json.loads((out / 'trials.json').read_text())['runs'][0]
     assert run['timed_out'] and run['outcome'] == 'interrupted'
-    metrics = json.loads((out / 'run_0' / 'metrics.json').read_text())
-    assert metrics['exit_status'] == 3 and 0.0 < metrics['sim_time']['end'] < 8.0
-    capsys.readouterr()
+    assert run['reason'] == 'timed out after 20 s wall'
+    assert [a['reason'] for a in run['attempts']] == ['timed out after 20 s wall'] * 2
+    assert run['folder'] == str(out / 'run_0_2')  # the retry has a folder of its own
+    for folder in ('run_0', 'run_0_2'):
+        metrics = json.loads((out / folder / 'metrics.json').read_text())
+        assert metrics['exit_status'] == 3 and 0.0 < metrics['sim_time']['end'] < 20.0
+    assert 'timed out after 20 s wall, retrying' in capsys.readouterr().out
 
 
 def test_bad_evaluator_parameter_ends_the_launch_with_its_reason(tmp_path, capsys):
     out = tmp_path / 'bad'
     status = trials_runner.main(['--runs', '1', '--out', str(out), '--timeout', '60',
-                                 '--base-port', '11761', *LAUNCH, 'time_limit:=-1'])
+                                 '--base-port', '12141', '--retries', '0', *LAUNCH,
+                                 'time_limit:=-1'])
     assert status == 1
     metrics = json.loads((out / 'run_0' / 'metrics.json').read_text())
     assert metrics['outcome'] == 'error' and metrics['exit_status'] == 4

@@ -4,7 +4,7 @@ from leader_follower.evaluation.trials_suite import BEGIN, END, format_rows, rep
 
 
 def metrics(p95=1.1, share=0.92, final=0.9, reached=4, collisions=0, duration=100.0):
-    return {'outcome': 'completed', 'rooms': {'reached': reached, 'total': 4},
+    return {'outcome': 'succeeded', 'rooms': {'reached': reached, 'total': 4},
             'collisions': {'total': collisions}, 'distance_leader_moving': {'p95': p95},
             'tracking': {'tracked_share': share, 'tracked_time': share * duration, 'losses': 3},
             'final_distance': final, 'real_time_factor': 3.0}
@@ -29,9 +29,9 @@ def test_each_miss_is_flagged():
 
 def test_a_run_without_metrics_fails_every_target():
     row = summarise([(4, metrics()), (5, None)])
-    assert row['rooms_total'] == 9 and row['completed'] == 1
+    assert row['rooms_total'] == 9 and row['succeeded'] == 1
     assert not any(row['met'].values())
-    assert '| w | 2 (1 completed) | 4 / 9 (x) |' in format_rows({'w': row})
+    assert '| w | 2 (1 succeeded) | 4 / 9 (x) |' in format_rows({'w': row})
 
 
 def test_block_between_markers_is_replaced_and_the_rest_kept():

@@ -24,14 +24,14 @@ def _get(metrics, path, default=None):
 def summarise(runs):
     """runs: [(tour rooms, metrics dict or None)] of one world (or of all). A dict of the
     row's figures and whether each target is met."""
-    row = {'runs': len(runs), 'completed': 0, 'rooms': 0, 'rooms_total': 0, 'collisions': 0,
+    row = {'runs': len(runs), 'succeeded': 0, 'rooms': 0, 'rooms_total': 0, 'collisions': 0,
            'p95': [], 'tracked': [], 'tracked_time': 0.0, 'tracked_span': 0.0, 'losses': 0,
            'final': [], 'rtf': []}
     for rooms, metrics in runs:
         metrics = metrics or {}
         row['rooms_total'] += _get(metrics, 'rooms.total', rooms)
         row['rooms'] += _get(metrics, 'rooms.reached', 0)
-        row['completed'] += metrics.get('outcome') == 'completed'
+        row['succeeded'] += metrics.get('outcome') == 'succeeded'
         row['collisions'] += _get(metrics, 'collisions.total', 0)
         row['losses'] += _get(metrics, 'tracking.losses', 0)
         for key, path in (('p95', 'distance_leader_moving.p95'), ('final', 'final_distance'),
@@ -81,8 +81,8 @@ def format_rows(rows):
     for name, r in rows.items():
         met = r['met']
         lines.append(
-            '| %s | %d (%d completed) | %d / %d%s | %d%s | %s / %s%s | %s / %s%s | %d | %s%s | %s |'
-            % (name, r['runs'], r['completed'], r['rooms'], r['rooms_total'],
+            '| %s | %d (%d succeeded) | %d / %d%s | %d%s | %s / %s%s | %s / %s%s | %d | %s%s | %s |'
+            % (name, r['runs'], r['succeeded'], r['rooms'], r['rooms_total'],
                _mark(met['rooms']), r['collisions'], _mark(met['collisions']),
                _fmt(r['p95_max'], '%.2f'), _fmt(r['p95_mean'], '%.2f'), _mark(met['p95']),
                _fmt(_pct(r['tracked_overall']), '%.1f %%'),
