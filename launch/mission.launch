@@ -6,7 +6,10 @@
        or the time limit ran out ("time_limit"); output_dir/metrics.json says which. -->
   <arg name="world" default="small_house"/>
   <arg name="waypoints" default="$(find leader_follower)/config/waypoints/$(arg world).yaml"/>
-  <arg name="real_time_factor" default="5.0"/>  <!-- 1 = real time, 0 = as fast as possible -->
+  <arg name="real_time_factor" default="5.0"/>  <!-- 1 = real time, max (or 0) = as fast as possible -->
+  <!-- lockstep: the world waits for the mission's nodes, so the results do not depend on the
+       real-time factor or the machine's load (docs/world.md, "Lockstep") -->
+  <arg name="lockstep" default="true"/>
   <arg name="seed" default="0"/>
   <arg name="record" default="true"/>
   <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/leader_follower"/>
@@ -26,6 +29,8 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_expect" value="/follower/camera /follower/aruco_detect /leader/move_base /follower/move_base /leader /follower /fiducial_broadcaster /evaluator"/>
   </include>
 
   <include file="$(find leader_follower)/launch/vision.launch">

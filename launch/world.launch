@@ -2,7 +2,13 @@
   <!-- The world simulator and the map_server stand-in, everything on sim time.
        world: a world file name under config/worlds/ (without .yaml) or a path to one. -->
   <arg name="world" default="small_house"/>
+  <!-- sim s per wall s; max (or 0): as fast as the machine allows -->
   <arg name="real_time_factor" default="1.0"/>
+  <arg name="factor" value="$(eval 0.0 if str(real_time_factor) == 'max' else real_time_factor)"/>
+  <!-- lockstep: the world waits for the nodes of /world/lockstep (docs/world.md, "Lockstep");
+       lockstep_expect: participants (space-separated names) it waits for before it starts -->
+  <arg name="lockstep" default="true"/>
+  <arg name="lockstep_expect" default=""/>
   <arg name="seed" default="0"/>
   <arg name="paused" default="false"/>
   <arg name="nodelet" default="false"/>
@@ -16,7 +22,9 @@
         name="world_simulator" output="screen" required="true">
     <rosparam command="load" file="$(find leader_follower)/config/world_simulator.yaml" subst_value="true"/>
     <param name="world_file" value="$(arg world_file)"/>
-    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="real_time_factor" value="$(arg factor)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_expect" type="str" value="$(arg lockstep_expect)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="paused" value="$(arg paused)"/>
   </node>
@@ -28,7 +36,9 @@
           args="load leader_follower/WorldSimulatorNodelet world_manager">
       <rosparam command="load" file="$(find leader_follower)/config/world_simulator.yaml" subst_value="true"/>
       <param name="world_file" value="$(arg world_file)"/>
-      <param name="real_time_factor" value="$(arg real_time_factor)"/>
+      <param name="real_time_factor" value="$(arg factor)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="lockstep_expect" type="str" value="$(arg lockstep_expect)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="paused" value="$(arg paused)"/>
     </node>

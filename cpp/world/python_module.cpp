@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "leader_follower/world/lockstep.hpp"
 #include "leader_follower/world/world.hpp"
 
 namespace py = pybind11;
@@ -129,4 +130,37 @@ PYBIND11_MODULE(_world, m) {
           py::arg("robot"), py::arg("x"), py::arg("y"), py::arg("yaw"),
           "teleport; raises ValueError with the reason when the pose is not free")
       .def("reset", &lfw::World::reset);
+
+  py::class_<lfw::LockstepGate>(
+      m, "LockstepGate",
+      "the wait set of lockstep simulation (docs/world.md, Lockstep); times in ns of sim time")
+      .def(py::init<>())
+      .def(
+          "acknowledge",
+          [](lfw::LockstepGate& g, const std::string& participant, int64_t stamp,
+             const std::string& stream, int64_t next_due, const std::vector<std::string>& consumes,
+             const std::vector<std::string>& produced, bool leaving, const std::string& node) {
+            lfw::ParticipantAck ack;
+            ack.participant = participant;
+            ack.node = node.empty() ? participant : node;
+            ack.stamp = stamp;
+            ack.stream = stream;
+            ack.next_due = next_due;
+            ack.consumes = consumes;
+            ack.produced = produced;
+            ack.leaving = leaving;
+            return g.acknowledge(ack);
+          },
+          py::arg("participant"), py::arg("stamp"), py::arg("stream") = "",
+          py::arg("next_due") = lfw::kNotDue, py::arg("consumes") = std::vector<std::string>{},
+          py::arg("produced") = std::vector<std::string>{}, py::arg("leaving") = false,
+          py::arg("node") = "", "True when the participant is new")
+      .def("produced", &lfw::LockstepGate::produced, py::arg("stream"), py::arg("stamp"))
+      .def("publish_blockers", &lfw::LockstepGate::publishBlockers)
+      .def("stream_blockers", &lfw::LockstepGate::streamBlockers, py::arg("now"))
+      .def("tick_blockers", &lfw::LockstepGate::tickBlockers, py::arg("now"))
+      .def("next_due", &lfw::LockstepGate::nextDue, py::arg("after"), "-1: none")
+      .def("keep_nodes", &lfw::LockstepGate::keepNodes, py::arg("alive"))
+      .def("missing", &lfw::LockstepGate::missing, py::arg("expected"))
+      .def("names", &lfw::LockstepGate::names);
 }

@@ -60,6 +60,8 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.costmap_publish_frequency),
                                    &MoveBaseRos::onPublishCostmap, this);
   server_->start();
+  lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(),
+                                                    std::vector<ros::Subscriber>{scan_sub_});
   ROS_INFO("move_base: robot frame %s in %s, max_vel_x %.2f m/s; waiting for %s",
            params_.robot_base_frame.c_str(), params_.global_frame.c_str(),
            params_.controller.max_vel_x, params_.map_topic.c_str());
@@ -104,6 +106,7 @@ void MoveBaseRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 void MoveBaseRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  LockstepParticipant::Scope ack(lockstep_.get(), msg->header.stamp);
   geometry_msgs::TransformStamped t;
   try {
     t = tf_buffer_.lookupTransform(params_.global_frame, msg->header.frame_id, msg->header.stamp);
@@ -234,7 +237,10 @@ void MoveBaseRos::onPreempt() {
   server_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
 }
 
-void MoveBaseRos::onControl(const ros::TimerEvent&) {
+void MoveBaseRos::onControl(const ros::TimerEvent& event) {
+  LockstepParticipant::TickScope ack(
+      lockstep_.get(), event.current_expected,
+      event.current_expected + ros::Duration(1.0 / params_.controller_frequency));
   const double now = ros::Time::now().toSec();
   const double period = 1.0 / params_.controller_frequency;
   const double dt =

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "leader_follower/nav/navigator.hpp"
+#include "leader_follower/ros/lockstep_participant.hpp"
 #include "nav_params.hpp"
 
 namespace leader_follower {
@@ -70,6 +71,7 @@ class MoveBaseRos {
   double last_control_ = -1.0;
   double stale_since_ = -1.0;
   uint64_t published_costmap_version_ = ~0ull;
+  std::unique_ptr<LockstepParticipant> lockstep_;  // the scans and control ticks
 };
 
 }  // namespace nav

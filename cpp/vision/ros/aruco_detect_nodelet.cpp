@@ -13,6 +13,7 @@
 #include <opencv2/calib3d.hpp>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "leader_follower/ros/lockstep_participant.hpp"
 #include "leader_follower/vision/detector.hpp"
 
 namespace leader_follower {
@@ -47,6 +48,8 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
     info_sub_ = nh.subscribe("/camera_info", 1, &ArucoDetectNodelet::onInfo, this);
     image_sub_ = nh.subscribe("/camera", 1, &ArucoDetectNodelet::onImage, this,
                               ros::TransportHints().tcpNoDelay());
+    lockstep_ = std::make_unique<LockstepParticipant>(nh, pnh.getNamespace(),
+                                                      std::vector<ros::Subscriber>{image_sub_});
     NODELET_INFO("aruco_detect: dictionary %d, fiducial_len %.3f m, listening on %s",
                  config.dictionary, config.fiducial_len, image_sub_.getTopic().c_str());
   }
@@ -87,6 +90,7 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
   }
 
   void onImage(const sensor_msgs::ImageConstPtr& msg) {
+    LockstepParticipant::Scope ack(lockstep_.get(), msg->header.stamp);
     std::vector<FiducialDetection> found;
     bool bgr = false;
     cv_bridge::CvImageConstPtr keep;
@@ -127,6 +131,7 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
         NODELET_ERROR_THROTTLE(5.0, "aruco_detect: no camera intrinsics yet (camera_info)");
       } else {
         transforms_pub_.publish(transforms(found, header, msg->header.seq));
+        ack.produced(transforms_pub_.getTopic());
       }
     }
     if (publish_images_) publishImage(image, bgr, camera, found, header);
@@ -195,6 +200,7 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
   std::string info_frame_;
   ros::Publisher vertices_pub_, transforms_pub_, images_pub_;
   ros::Subscriber info_sub_, image_sub_;
+  std::unique_ptr<LockstepParticipant> lockstep_;  // each image taken in, each detection out
 };
 
 }  // namespace vision

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "leader_follower/core/occupancy_map.hpp"
+#include "leader_follower/ros/lockstep_participant.hpp"
 #include "leader_follower/vision/frame_clock.hpp"
 #include "leader_follower/vision/renderer.hpp"
 
@@ -91,6 +92,8 @@ class CameraNodelet : public nodelet::Nodelet {
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 1);
     state_sub_ = nh.subscribe("/world/state", 1, &CameraNodelet::onState, this,
                               ros::TransportHints().tcpNoDelay());
+    lockstep_ = std::make_unique<LockstepParticipant>(nh, pnh.getNamespace(),
+                                                      std::vector<ros::Subscriber>{state_sub_});
     NODELET_INFO("camera: %dx%d at %.1f Hz (sim time) for robot '%s', world %s", width, height,
                  rate, robot_.c_str(), world_file.c_str());
   }
@@ -139,6 +142,7 @@ class CameraNodelet : public nodelet::Nodelet {
   }
 
   void onState(const WorldStateConstPtr& state) {
+    LockstepParticipant::Scope ack(lockstep_.get(), state->header.stamp);
     if (!lookUpMount() || !clock_->due(state->header.stamp.toSec())) return;
     if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
     const Eigen::Isometry3d* own = nullptr;
@@ -163,6 +167,7 @@ class CameraNodelet : public nodelet::Nodelet {
       return;
     }
     image_pub_.publish(sensor_msgs::ImageConstPtr(image));
+    ack.produced(image_pub_.getTopic());
     info_pub_.publish(cameraInfo(image->header));
   }
 
@@ -190,6 +195,7 @@ class CameraNodelet : public nodelet::Nodelet {
   std::set<std::string> warned_frames_;
   ros::Publisher image_pub_, info_pub_;
   ros::Subscriber state_sub_;
+  std::unique_ptr<LockstepParticipant> lockstep_;  // each state taken in, each image out
 };
 
 }  // namespace vision

@@ -5,6 +5,9 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include <chrono>
+#include <cstdio>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "leader_follower/world/waffle.hpp"
@@ -23,6 +26,28 @@ double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, doub
   return value;
 }
 
+// A list parameter given as a YAML list or as one string of names separated by spaces.
+std::vector<std::string> nameList(const ros::NodeHandle& pnh, const std::string& key) {
+  std::vector<std::string> names;
+  if (pnh.getParam(key, names)) return names;
+  std::string text;
+  if (pnh.getParam(key, text)) {
+    std::istringstream words(text);
+    for (std::string word; words >> word;) names.push_back(word);
+    return names;
+  }
+  if (pnh.hasParam(key))
+    throw std::invalid_argument("parameter " + pnh.resolveName(key) +
+                                ": must be a list of names or one string of names");
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
 }  // namespace
 
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -39,6 +64,13 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   const double publish_rate = nonNegativeParam(pnh, "publish_rate", 50.0);
   localization_noise_xy_ = nonNegativeParam(pnh, "localization_noise_xy", 0.0);
   localization_noise_yaw_ = nonNegativeParam(pnh, "localization_noise_yaw", 0.0);
+  pnh.param("lockstep", lockstep_, true);
+  lockstep_timeout_ = nonNegativeParam(pnh, "lockstep_timeout", 5.0);
+  lockstep_startup_timeout_ = nonNegativeParam(pnh, "lockstep_startup_timeout", 60.0);
+  if (lockstep_timeout_ <= 0.0)
+    throw std::invalid_argument("parameter " + pnh.resolveName("lockstep_timeout") +
+                                " = 0: must be > 0 s (wall time)");
+  lockstep_expect_ = nameList(pnh, "lockstep_expect");
   bool start_paused = false;
   pnh.param("paused", start_paused, false);
   paused_ = start_paused;
@@ -55,6 +87,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   contacts_pub_ = nh_.advertise<leader_follower::ContactEvent>("/world/contacts", 100);
   state_pub_ = nh_.advertise<leader_follower::WorldState>("/world/state", 10);
+  ros::NodeHandle step_nh(nh_);
+  step_nh.setCallbackQueue(&step_queue_);
   robots_.resize(world_->robotCount());
   for (size_t i = 0; i < world_->robotCount(); ++i) {
     const std::string ns = "/" + world_->robotName(i) + "/";
@@ -62,10 +96,14 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     robots_[i].ground_truth = nh_.advertise<nav_msgs::Odometry>(ns + "ground_truth", 10);
     if (world_->config().robots[i].laser.enabled)
       robots_[i].scan = nh_.advertise<sensor_msgs::LaserScan>(ns + "scan", 10);
-    robots_[i].cmd_vel = nh_.subscribe<geometry_msgs::Twist>(
+    robots_[i].cmd_vel = step_nh.subscribe<geometry_msgs::Twist>(
         ns + "cmd_vel", 10,
-        [this, i](const geometry_msgs::Twist::ConstPtr& msg) { onCommand(i, msg); });
+        [this, i](const geometry_msgs::Twist::ConstPtr& msg) { onCommand(i, msg); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   }
+  if (lockstep_)
+    ack_sub_ = step_nh.subscribe("/world/lockstep", 1000, &SimulatorRos::onAck, this,
+                                 ros::TransportHints().tcpNoDelay());
   services_.push_back(nh_.advertiseService("/world/attach_object", &SimulatorRos::onAttach, this));
   services_.push_back(nh_.advertiseService("/world/detach_object", &SimulatorRos::onDetach, this));
   services_.push_back(
@@ -77,9 +115,10 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   publishStatic();
   ROS_INFO(
       "world_simulator: %s, %zu robots, %zu wall rectangles, %d Hz physics, "
-      "real-time factor %g%s",
+      "real-time factor %g%s, lockstep %s",
       world_file.c_str(), world_->robotCount(), world_->staticRectangleCount(), rate,
-      real_time_factor_, real_time_factor_ == 0.0 ? " (as fast as possible)" : "");
+      real_time_factor_, real_time_factor_ == 0.0 ? " (as fast as possible)" : "",
+      lockstep_ ? ("on, expecting [" + joined(lockstep_expect_) + "]").c_str() : "off");
 }
 
 SimulatorRos::~SimulatorRos() {
@@ -88,7 +127,7 @@ SimulatorRos::~SimulatorRos() {
 }
 
 void SimulatorRos::start() {
-  {
+  if (!lockstep_) {
     std::lock_guard<std::mutex> lock(mutex_);
     publishTick();
   }
@@ -108,10 +147,12 @@ void SimulatorRos::loop() {
   Clock::time_point anchor_wall;
   uint64_t anchor_tick = 0;
   const double dt = world_->dt();
+  if (lockstep_) holdForExpected();
   while (running_ && ros::ok()) {
+    step_queue_.callAvailable();
     while (waiting_ > 0) std::this_thread::yield();
     if (paused_) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      step_queue_.callAvailable(ros::WallDuration(0.005));
       resync_ = true;
       continue;
     }
@@ -126,32 +167,213 @@ void SimulatorRos::loop() {
                             (tick + 1 - anchor_tick) * dt / real_time_factor_));
       const auto now = Clock::now();
       if (due > now) {
-        std::this_thread::sleep_for(
-            std::min<Clock::duration>(due - now, std::chrono::milliseconds(20)));
+        const std::chrono::duration<double> wait =
+            std::min<Clock::duration>(due - now, std::chrono::milliseconds(20));
+        step_queue_.callAvailable(ros::WallDuration(wait.count()));
         if (Clock::now() < due) continue;
       } else if (now - due > std::chrono::milliseconds(250)) {
         resync_ = true;  // far behind (machine busy): do not burst to catch up
       }
     }
+    if (lockstep_) {
+      lockstepTick();
+      continue;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     if (!paused_) stepAndPublish(1);
   }
+  if (lockstep_) reportLockstep();
 }
 
 void SimulatorRos::stepAndPublish(int ticks) {
   for (int i = 0; i < ticks; ++i) {
     world_->step(1);
-    publishTick();
+    if (publishSensors(nullptr) || i + 1 == ticks) publishClock();
   }
 }
 
 void SimulatorRos::publishTick() {
+  publishSensors(nullptr);
+  publishClock();
+}
+
+bool SimulatorRos::sensorsDue() const {
+  if (world_->tick() % publish_period_ticks_ == 0) return true;
+  for (size_t i = 0; i < world_->robotCount(); ++i)
+    if (world_->scanDue(i)) return true;
+  return false;
+}
+
+void SimulatorRos::publishClock() {
+  rosgraph_msgs::Clock clock;
+  clock.clock = tickTime(world_->tick(), world_->config().physics_rate);
+  clock_pub_.publish(clock);
+  ++clock_count_;
+}
+
+void SimulatorRos::lockstepTick() {
+  if (reset_gate_.exchange(false)) gate_ = LockstepGate();
+  using Clock = std::chrono::steady_clock;
+  bool sensors = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (paused_) return;
+    const auto began = Clock::now();
+    world_->step(1);
+    sensors = sensorsDue();
+    physics_wall_ += std::chrono::duration<double>(Clock::now() - began).count();
+  }
+  // the consumers of the last sensor data are done before the next goes out
+  if (sensors) waitFor([this] { return gate_.publishBlockers(); }, "the last sensor data");
+  SimNs now = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto began = Clock::now();
+    publishSensors(&gate_);
+    now = static_cast<SimNs>(tickTime(world_->tick(), world_->config().physics_rate).toNSec());
+    publish_wall_ += std::chrono::duration<double>(Clock::now() - began).count();
+  }
+  if (!sensors && !gate_.dueAt(now)) return;  // no /clock: nothing is due at this tick
+  waitFor([this, now] { return gate_.streamBlockers(now); }, "messages up to now");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishClock();
+  }
+  waitFor([this, now] { return gate_.tickBlockers(now); }, "ticks due now");
+  step_queue_.callAvailable();  // commands of those ticks, before the world steps on
+}
+
+void SimulatorRos::holdForExpected() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    world_->step(1);
+    publishClock();
+  }
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last_clock = start;
+  std::vector<std::string> missing = gate_.missing(lockstep_expect_);
+  while (!missing.empty() && running_ && ros::ok()) {
+    step_queue_.callAvailable(ros::WallDuration(0.01));
+    missing = gate_.missing(lockstep_expect_);
+    const auto now = Clock::now();
+    if (now - last_clock > std::chrono::milliseconds(200)) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      publishClock();  // for nodes that subscribed to /clock after the last one
+      last_clock = now;
+    }
+    if (!missing.empty() &&
+        now - start > std::chrono::duration<double>(lockstep_startup_timeout_)) {
+      ROS_WARN(
+          "world_simulator: lockstep: %s did not join within %.0f s (wall time, "
+          "~lockstep_startup_timeout); starting without them",
+          joined(missing).c_str(), lockstep_startup_timeout_);
+      break;
+    }
+  }
+  if (!lockstep_expect_.empty())
+    ROS_INFO("world_simulator: lockstep: %zu participants after %.1f s (wall time): %s",
+             gate_.size(), std::chrono::duration<double>(Clock::now() - start).count(),
+             joined(gate_.names()).c_str());
+  SimNs now = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    publishSensors(&gate_);
+    now = static_cast<SimNs>(tickTime(world_->tick(), world_->config().physics_rate).toNSec());
+  }
+  waitFor([this, now] { return gate_.streamBlockers(now); }, "messages up to now");
+  waitFor([this, now] { return gate_.tickBlockers(now); }, "ticks due now");
+  step_queue_.callAvailable();
+}
+
+template <typename Blockers>
+void SimulatorRos::waitFor(const Blockers& blockers, const char* what) {
+  std::vector<std::string> holding = blockers();
+  if (holding.empty()) return;
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last_check = start;
+  ++lockstep_waits_;
+  while (running_ && ros::ok()) {
+    step_queue_.callAvailable(ros::WallDuration(0.002));
+    holding = blockers();
+    if (holding.empty()) break;
+    const auto now = Clock::now();
+    if (now - last_check > std::chrono::milliseconds(500)) {
+      dropDeparted();
+      last_check = now;
+    } else if (now - start > std::chrono::duration<double>(lockstep_timeout_)) {
+      gate_.noteTimeout(holding);
+      ROS_WARN(
+          "world_simulator: lockstep: at t = %.3f s waited %.1f s (wall time, "
+          "~lockstep_timeout) for %s of %s; going on without waiting for them this time "
+          "(%d timeouts so far)",
+          world_->time(), lockstep_timeout_, what, joined(holding).c_str(), gate_.timeoutCount());
+      ros::param::set("~lockstep_timeouts", gate_.timeoutCount());
+      break;
+    }
+  }
+  lockstep_wait_wall_ += std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void SimulatorRos::dropDeparted() {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, false)) return;
+  std::set<std::string> alive;
+  const std::string topic = ack_sub_.getTopic();
+  XmlRpc::XmlRpcValue& publishers = payload[0];
+  for (int i = 0; i < publishers.size(); ++i) {
+    if (static_cast<std::string>(publishers[i][0]) != topic) continue;
+    for (int j = 0; j < publishers[i][1].size(); ++j)
+      alive.insert(static_cast<std::string>(publishers[i][1][j]));
+  }
+  for (const std::string& name : gate_.keepNodes(alive))
+    ROS_WARN(
+        "world_simulator: lockstep: %s left (its node no longer publishes %s); "
+        "not waited for any more",
+        name.c_str(), topic.c_str());
+}
+
+void SimulatorRos::onAck(const ros::MessageEvent<LockstepAck const>& event) {
+  const LockstepAck& msg = *event.getConstMessage();
+  ParticipantAck ack;
+  ack.participant = msg.participant;
+  ack.node = event.getPublisherName();
+  ack.stamp = static_cast<SimNs>(msg.stamp.toNSec());
+  ack.stream = msg.stream;
+  ack.next_due = msg.next_due.isZero() ? kNotDue : static_cast<SimNs>(msg.next_due.toNSec());
+  ack.consumes = msg.consumes;
+  ack.produced = msg.produced;
+  ack.leaving = msg.leaving;
+  if (gate_.acknowledge(ack))
+    ROS_INFO("world_simulator: lockstep: %s joined (node %s, takes in [%s]%s)",
+             ack.participant.c_str(), ack.node.c_str(), joined(ack.consumes).c_str(),
+             ack.next_due == kNotDue ? "" : ", ticks");
+  else if (ack.leaving)
+    ROS_INFO("world_simulator: lockstep: %s left", ack.participant.c_str());
+}
+
+void SimulatorRos::reportLockstep() const {
+  std::string per;
+  for (const auto& [name, count] : gate_.timeouts())
+    per += (per.empty() ? "" : ", ") + name + " " + std::to_string(count);
+  // printf: at shutdown rosconsole may no longer print
+  std::printf(
+      "world_simulator: lockstep: t = %.2f s, %llu /clock messages; wall s: physics %.2f, "
+      "sensor data %.2f (scans, tf, state; rendered and sent), waiting %.2f in %llu waits; "
+      "%d timeouts%s\n",
+      world_->time(), static_cast<unsigned long long>(clock_count_), physics_wall_, publish_wall_,
+      lockstep_wait_wall_, static_cast<unsigned long long>(lockstep_waits_), gate_.timeoutCount(),
+      per.empty() ? "" : (" (" + per + ")").c_str());
+  std::fflush(stdout);
+}
+
+bool SimulatorRos::publishSensors(LockstepGate* gate) {
   const int rate = world_->config().physics_rate;
   const ros::Time stamp = tickTime(world_->tick(), rate);
-  rosgraph_msgs::Clock clock;
-  clock.clock = stamp;
-  clock_pub_.publish(clock);
-
+  const SimNs ns = static_cast<SimNs>(stamp.toNSec());
+  bool sensors = false;
   for (const auto& contact : world_->takeContacts()) {
     leader_follower::ContactEvent msg;
     msg.header.stamp = tickTime(contact.tick, rate);
@@ -167,8 +389,10 @@ void SimulatorRos::publishTick() {
     const std::string& name = world_->robotName(i);
     robots_[i].scan.publish(toScanMsg(world_->scan(i), world_->config().robots[i].laser.rate,
                                       robotFrame(name, "base_scan"), stamp));
+    if (gate) gate->produced(robots_[i].scan.getTopic(), ns);
+    sensors = true;
   }
-  if (world_->tick() % publish_period_ticks_ != 0) return;
+  if (world_->tick() % publish_period_ticks_ != 0) return sensors;
 
   std::vector<geometry_msgs::TransformStamped> transforms;
   for (size_t i = 0; i < world_->robotCount(); ++i) {
@@ -186,9 +410,15 @@ void SimulatorRos::publishTick() {
         toOdometry(world_->odometry(i), velocity, odom_frame, base_frame, stamp));
     robots_[i].ground_truth.publish(
         toOdometry(world_->pose(i), velocity, "map", base_frame, stamp));
+    if (gate) {
+      gate->produced(robots_[i].odom.getTopic(), ns);
+      gate->produced(robots_[i].ground_truth.getTopic(), ns);
+    }
   }
   tf_.sendTransform(transforms);
   publishState(stamp);
+  if (gate) gate->produced(state_pub_.getTopic(), ns);
+  return true;
 }
 
 void SimulatorRos::publishState(const ros::Time& stamp) {

@@ -3,8 +3,10 @@
 #include <geometry_msgs/Twist.h>
 #include <leader_follower/AttachObject.h>
 #include <leader_follower/DetachObject.h>
+#include <leader_follower/LockstepAck.h>
 #include <leader_follower/SetRobotPose.h>
 #include <leader_follower/StepSimulation.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -13,9 +15,11 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
+#include "leader_follower/world/lockstep.hpp"
 #include "leader_follower/world/noise.hpp"
 #include "leader_follower/world/world.hpp"
 
@@ -24,7 +28,10 @@ namespace world {
 
 // The ROS edge of the world: reads the private parameters, owns a World, steps it on its own
 // thread at the real-time factor and publishes clock, odometry, scans, tf, ground truth,
-// contacts and the world state. Used by the world_simulator node and nodelet.
+// contacts and the world state. In lockstep it waits, between ticks, for the participants of
+// /world/lockstep (LockstepGate). Commands and acknowledgements reach the stepping thread
+// through its own callback queue, so they are taken in between ticks, in arrival order.
+// Used by the world_simulator node and nodelet.
 class SimulatorRos {
  public:
   // Throws ConfigError (bad world file) or std::invalid_argument (bad parameter).
@@ -41,6 +48,19 @@ class SimulatorRos {
   void loop();
   void stepAndPublish(int ticks);
   void publishTick();
+  // Sensor data of the current tick (scans, contacts; odometry, tf and state on publish
+  // ticks); true when any went out. Tells the gate which streams it produced.
+  bool publishSensors(LockstepGate* gate);
+  void publishClock();
+  bool sensorsDue() const;
+  void lockstepTick();
+  void holdForExpected();
+  // Serves the stepping thread's queue until `blockers` is empty or the wait times out.
+  template <typename Blockers>
+  void waitFor(const Blockers& blockers, const char* what);
+  void dropDeparted();
+  void onAck(const ros::MessageEvent<LockstepAck const>& event);
+  void reportLockstep() const;
   void publishStatic();
   void publishState(const ros::Time& stamp);
   void onCommand(size_t robot, const geometry_msgs::Twist::ConstPtr& msg);
@@ -58,8 +78,20 @@ class SimulatorRos {
   std::unique_lock<std::mutex> lockForCallback();
 
   ros::NodeHandle nh_;
+  ros::CallbackQueue step_queue_;  // cmd_vel and /world/lockstep, served by the stepping thread
   std::unique_ptr<World> world_;
   double real_time_factor_ = 1.0;
+  bool lockstep_ = true;
+  double lockstep_timeout_ = 5.0;
+  double lockstep_startup_timeout_ = 60.0;
+  std::vector<std::string> lockstep_expect_;
+  LockstepGate gate_;
+  std::atomic<bool> reset_gate_{false};
+  ros::Subscriber ack_sub_;
+  double lockstep_wait_wall_ = 0.0;                 // s of wall time spent waiting for participants
+  double physics_wall_ = 0.0, publish_wall_ = 0.0;  // s of wall time stepping, publishing
+  uint64_t lockstep_waits_ = 0;
+  uint64_t clock_count_ = 0;
   int publish_period_ticks_ = 2;
   double localization_noise_xy_ = 0.0;
   double localization_noise_yaw_ = 0.0;

@@ -67,6 +67,7 @@ bool SimulatorRos::onUnpause(std_srvs::Trigger::Request&, std_srvs::Trigger::Res
 bool SimulatorRos::onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   auto lock = lockForCallback();
   world_->reset();
+  reset_gate_ = true;  // sim time went back: participants join again with their next ack
   return answer(&res, "", "robots back at their start poses");
 }
 

@@ -20,6 +20,7 @@ from leader_follower.evaluation.summary import format_table, summary_rows, write
     write_json
 from leader_follower.msg import ContactEvent, FiducialTransformArray, FollowerMode, \
     MissionState
+from leader_follower.nodes import lockstep
 
 TICK = 0.1  # s of sim time between two checks of the end condition
 
@@ -54,7 +55,7 @@ class EvaluatorNode:
             rospy.Subscriber('/fiducial_transforms', FiducialTransformArray,
                              self._on_fiducials, queue_size=50),
         ]
-        self.timer = rospy.Timer(rospy.Duration(TICK), self._on_tick)
+        self.timer = lockstep.Participant().timer(TICK, self._on_tick)
 
     @staticmethod
     def _stamp(header):

@@ -6,6 +6,7 @@ from geometry_msgs.msg import PoseStamped, TransformStamped
 from leader_follower.fiducial_frames import Detection, FiducialFrames
 from leader_follower.goal_geometry import face_yaw_in_map
 from leader_follower.msg import FiducialTransformArray
+from leader_follower.nodes import lockstep
 from leader_follower.nodes.common import main_exit, private
 
 
@@ -27,8 +28,8 @@ class FiducialBroadcasterNode:
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.pose_pub = rospy.Publisher('~marker_in_map', PoseStamped, queue_size=1)
         self.last_stamp = None
-        rospy.Subscriber('/fiducial_transforms', FiducialTransformArray, self.on_fiducials,
-                         queue_size=5)
+        lockstep.Participant().subscribe('/fiducial_transforms', FiducialTransformArray,
+                                         self.on_fiducials, queue_size=5)
 
     def run(self):
         if self.report_rate > 0:

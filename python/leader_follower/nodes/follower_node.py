@@ -1,4 +1,6 @@
 """follower: follows the leader's marker with move_base goals (FollowerMachine does the logic)."""
+import time
+
 import actionlib
 import rospy
 import tf2_ros
@@ -16,6 +18,7 @@ from leader_follower.follower_types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NA
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FollowerMode, MissionState
+from leader_follower.nodes import lockstep
 from leader_follower.nodes.common import dataclass_params, main_exit, private
 from leader_follower.transforms import quaternion_from_yaw
 
@@ -60,8 +63,9 @@ class FollowerNode:
         rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
         self.turn_clearance = self.rear_clearance = None
         scan_topic = private('scan_topic', '/follower/scan', where)
+        self.lockstep = lockstep.Participant(start=False)  # joins when its timer starts
         if scan_topic:
-            rospy.Subscriber(scan_topic, LaserScan, self.on_scan, queue_size=1)
+            self.lockstep.subscribe(scan_topic, LaserScan, self.on_scan, queue_size=1)
         self.handle = None
         self.reported = None          # the failed goal handle already logged
         self.leader = None
@@ -71,13 +75,13 @@ class FollowerNode:
 
     def run(self):
         while not rospy.is_shutdown() and rospy.get_time() == 0:
-            rospy.sleep(0.05)  # no /clock yet
+            time.sleep(0.05)  # no /clock yet (wall time: sim time may stand still in lockstep)
         if not self.client.wait_for_server(rospy.Duration(self.server_timeout)):
             rospy.logwarn('follower: no move_base action server yet; goals wait for it')
         self.machine = FollowerMachine(self.params, rospy.get_time())
         self.publish_mode(self.machine.mode, self.machine.reason)
         rospy.loginfo('follower: mode %s: %s', self.machine.mode, self.machine.reason)
-        rospy.Timer(rospy.Duration(1.0 / self.rate), self.tick, reset=True)
+        self.lockstep.timer(1.0 / self.rate, self.tick)
         rospy.spin()
         return 0
 

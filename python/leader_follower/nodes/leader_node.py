@@ -7,6 +7,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
 from leader_follower.leader_tour import run_tour
 from leader_follower.msg import MissionState
+from leader_follower.nodes import lockstep
 from leader_follower.nodes.common import main_exit, private, required
 from leader_follower.waypoints import load_waypoints
 
@@ -32,6 +33,7 @@ class LeaderNode:
                                          latch=True)
         # ActionClient: SimpleActionClient races its own goal handle (logs 'not tracking').
         self.client = actionlib.ActionClient(self.action, MoveBaseAction)
+        self.lockstep = lockstep.Participant(start=False)  # joins at its first sleep
 
     def run(self):
         names = ', '.join(r.name for r in self.rooms)
@@ -42,10 +44,10 @@ class LeaderNode:
             rospy.logfatal('leader: no move_base action server at %s within %.0f s (sim time): '
                            'is navigation running?', self.action, self.server_timeout)
             return 1
-        if self.start_delay > 0:
-            rospy.sleep(self.start_delay)
+        self.lockstep.sleep(max(self.start_delay, 0.0))
         run_tour(self.rooms, self.navigate, self.announce, self.log, self.continue_after_abort,
                  rospy.is_shutdown, self.retries)
+        self.lockstep.idle()
         if not self.exit_when_done and not rospy.is_shutdown():
             rospy.spin()  # keeps the latched end state available to late subscribers
         return 0
@@ -83,7 +85,7 @@ class LeaderNode:
                 handle.cancel()
                 return False, 'no result within %.0f s (sim time); goal cancelled' \
                     % self.goal_timeout
-            rospy.sleep(0.1)
+            self.lockstep.sleep(0.1)
         state = handle.get_goal_status()
         if state == GoalStatus.SUCCEEDED:
             return True, ''

@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""rostest node: the same mission (world, seed, tour) at two real-time factors in lockstep;
+both complete and their metrics agree (evaluation/compare.py)."""
+import json
+import os
+import tempfile
+import unittest
+
+import rospy
+import rostest
+
+from leader_follower.evaluation import compare, trials_runner
+
+
+class TestLockstepFactors(unittest.TestCase):
+    def test_metrics_agree_across_factors(self):
+        rospy.init_node('full_lockstep_check')
+        world = rospy.get_param('~world', 'quick_test')
+        factors = rospy.get_param('~factors', '5 max').split()
+        timeout = float(rospy.get_param('~run_timeout', 180.0))
+        out = tempfile.mkdtemp(prefix='full_lockstep_')
+        runs = []
+        for factor in factors:
+            folder = os.path.join(out, 'factor_' + factor)
+            code = trials_runner.main(['--runs', '1', '--seed', '1', '--base-port', '11700',
+                                       '--timeout', str(timeout), '--out', folder,
+                                       f'world:={world}', f'real_time_factor:={factor}',
+                                       'record:=false'])
+            with open(os.path.join(folder, 'run_0', 'metrics.json')) as stream:
+                runs.append(json.load(stream))
+            self.assertEqual(code, 0, f'the run at factor {factor} did not complete ({folder})')
+        rows = compare.compare(*runs)
+        text = compare.format_comparison(rows, *('factor ' + f for f in factors))
+        print(text, flush=True)
+        self.assertTrue(compare.agree(rows), text)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('leader_follower', 'full_lockstep_factors', TestLockstepFactors)
