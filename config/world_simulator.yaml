@@ -3,16 +3,19 @@
 # World file (config/worlds/*.yaml, schema in config/worlds/README.md). Required.
 world_file: $(find leader_follower)/config/worlds/small_house.yaml
 # Sim seconds per wall second: 1 = real time, 10 = ten times faster, 0 = as fast as
-# possible (world.launch and mission.launch also take max). The physics tick is fixed (the world file's physics.rate, default 100 Hz) and
-# does not depend on this. Default 1.0.
+# possible (world.launch and mission.launch also take max). The physics tick is fixed (the
+# world file's physics.rate, default 100 Hz) and does not depend on this. Default 1.0.
 real_time_factor: 1.0
 # Seed of every random model (odometry drift, laser noise, localization noise); the same
 # world, seed and command sequence give a bit-identical trajectory. Integer >= 0. Default 0.
 seed: 0
 # Rate of odom, ground_truth, tf (map->odom->base_footprint) and /world/state, Hz of sim
-# time; rounded to a whole number of physics ticks. /clock goes out with them, with the
-# scans and when a lockstep participant is due. Default 50.0.
+# time; rounded to a whole number of physics ticks. Default 50.0.
 publish_rate: 50.0
+# Rate of /clock, Hz of sim time, rounded to whole ticks; in lockstep /clock also goes out
+# at every tick a participant is due, so no participant's timer is coarsened. A node outside
+# lockstep sees sim time advance in steps of 1 / clock_rate. Default 10.0.
+clock_rate: 10.0
 # Localization stand-in: 0 gives the exact map->odom (like fake_localization); > 0 adds
 # white Gaussian noise of this standard deviation to each published map->odom.
 # Default 0.0 m and 0.0 rad.

@@ -64,8 +64,8 @@ class WorldGraphTest(unittest.TestCase):
         return self.truth[robot]
 
     def test_1_rates_in_sim_time(self):
-        # /clock goes out with the sensor data (50 Hz here), not at every 100 Hz tick
-        counters = {'/clock': (StampCounter('/clock', Clock), 50.0),
+        # /clock at ~clock_rate (10 Hz), not at every 100 Hz tick
+        counters = {'/clock': (StampCounter('/clock', Clock), 10.0),
                     '/world/state': (StampCounter('/world/state', WorldState), 50.0)}
         for robot in ROBOTS:
             counters['/%s/odom' % robot] = (StampCounter('/%s/odom' % robot, Odometry), 50.0)

@@ -62,6 +62,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
                                 std::to_string(seed) + ": must be >= 0");
   real_time_factor_ = nonNegativeParam(pnh, "real_time_factor", 1.0);
   const double publish_rate = nonNegativeParam(pnh, "publish_rate", 50.0);
+  const double clock_rate = nonNegativeParam(pnh, "clock_rate", 10.0);
   localization_noise_xy_ = nonNegativeParam(pnh, "localization_noise_xy", 0.0);
   localization_noise_yaw_ = nonNegativeParam(pnh, "localization_noise_yaw", 0.0);
   pnh.param("lockstep", lockstep_, true);
@@ -83,6 +84,11 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
                                 std::to_string(publish_rate) + ": must be in (0, " +
                                 std::to_string(rate) + "] Hz (the physics rate)");
   publish_period_ticks_ = std::max(1, static_cast<int>(std::lround(rate / publish_rate)));
+  if (clock_rate <= 0.0 || clock_rate > rate)
+    throw std::invalid_argument("parameter " + pnh.resolveName("clock_rate") + " = " +
+                                std::to_string(clock_rate) + ": must be in (0, " +
+                                std::to_string(rate) + "] Hz (the physics rate)");
+  clock_period_ticks_ = std::max(1, static_cast<int>(std::lround(rate / clock_rate)));
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   contacts_pub_ = nh_.advertise<leader_follower::ContactEvent>("/world/contacts", 100);
@@ -188,7 +194,8 @@ void SimulatorRos::loop() {
 void SimulatorRos::stepAndPublish(int ticks) {
   for (int i = 0; i < ticks; ++i) {
     world_->step(1);
-    if (publishSensors(nullptr) || i + 1 == ticks) publishClock();
+    publishSensors(nullptr);
+    if (world_->tick() % clock_period_ticks_ == 0 || i + 1 == ticks) publishClock();
   }
 }
 
@@ -233,7 +240,8 @@ void SimulatorRos::lockstepTick() {
     now = static_cast<SimNs>(tickTime(world_->tick(), world_->config().physics_rate).toNSec());
     publish_wall_ += std::chrono::duration<double>(Clock::now() - began).count();
   }
-  if (!sensors && !gate_.dueAt(now)) return;  // no /clock: nothing is due at this tick
+  // no /clock between the stated rate's ticks unless a participant is due
+  if (world_->tick() % clock_period_ticks_ != 0 && !gate_.dueAt(now)) return;
   waitFor([this, now] { return gate_.streamBlockers(now); }, "messages up to now");
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -93,6 +93,7 @@ class SimulatorRos {
   uint64_t lockstep_waits_ = 0;
   uint64_t clock_count_ = 0;
   int publish_period_ticks_ = 2;
+  int clock_period_ticks_ = 10;
   double localization_noise_xy_ = 0.0;
   double localization_noise_yaw_ = 0.0;
   Rng localization_rng_;
