@@ -180,7 +180,10 @@ std::string MoveBaseRos::toGlobal(const geometry_msgs::PoseStamped& in, Pose2D* 
   }
 }
 
-void MoveBaseRos::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
+void MoveBaseRos::stopRobot() {
+  cmd_pub_.publish(geometry_msgs::Twist());
+  if (lockstep_) lockstep_->sent(cmd_pub_.getTopic());
+}
 
 void MoveBaseRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   // As move_base does: the rviz goal becomes a goal of our own action server.
@@ -291,6 +294,7 @@ void MoveBaseRos::onControl(const ros::TimerEvent& event) {
   cmd.linear.x = step.cmd.v;
   cmd.angular.z = step.cmd.w;
   cmd_pub_.publish(cmd);
+  if (lockstep_) lockstep_->sent(cmd_pub_.getTopic());
   move_base_msgs::MoveBaseFeedback feedback;
   feedback.base_position.header.stamp = ros::Time::now();
   feedback.base_position.header.frame_id = params_.global_frame;

@@ -102,9 +102,13 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     robots_[i].ground_truth = nh_.advertise<nav_msgs::Odometry>(ns + "ground_truth", 10);
     if (world_->config().robots[i].laser.enabled)
       robots_[i].scan = nh_.advertise<sensor_msgs::LaserScan>(ns + "scan", 10);
-    robots_[i].cmd_vel = step_nh.subscribe<geometry_msgs::Twist>(
+    using CommandEvent = ros::MessageEvent<geometry_msgs::Twist const>;
+    robots_[i].cmd_vel = step_nh.subscribe<geometry_msgs::Twist, const CommandEvent&>(
         ns + "cmd_vel", 10,
-        [this, i](const geometry_msgs::Twist::ConstPtr& msg) { onCommand(i, msg); },
+        [this, i](const CommandEvent& event) {
+          ++commands_received_[robots_[i].cmd_vel.getTopic() + "@" + event.getPublisherName()];
+          onCommand(i, event.getConstMessage());
+        },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
   }
   if (lockstep_)
@@ -219,7 +223,10 @@ void SimulatorRos::publishClock() {
 }
 
 void SimulatorRos::lockstepTick() {
-  if (reset_gate_.exchange(false)) gate_ = LockstepGate();
+  if (reset_gate_.exchange(false)) {
+    gate_ = LockstepGate();
+    commands_expected_ = commands_received_;
+  }
   using Clock = std::chrono::steady_clock;
   bool sensors = false;
   {
@@ -248,7 +255,12 @@ void SimulatorRos::lockstepTick() {
     publishClock();
   }
   waitFor([this, now] { return gate_.tickBlockers(now); }, "ticks due now");
-  step_queue_.callAvailable();  // commands of those ticks, before the world steps on
+  // the commands those ticks sent, before the world steps on
+  if (!commandBlockers().empty()) {
+    waitFor([this] { return commandBlockers(); }, "commands sent");
+    for (const std::string& key : commandBlockers())
+      commands_expected_[key] = commands_received_[key];  // timed out: not waited for again
+  }
 }
 
 void SimulatorRos::holdForExpected() {
@@ -343,6 +355,15 @@ void SimulatorRos::dropDeparted() {
         name.c_str(), topic.c_str());
 }
 
+std::vector<std::string> SimulatorRos::commandBlockers() const {
+  std::vector<std::string> out;
+  for (const auto& [key, count] : commands_expected_) {
+    const auto it = commands_received_.find(key);
+    if (it == commands_received_.end() || it->second < count) out.push_back(key);
+  }
+  return out;
+}
+
 void SimulatorRos::onAck(const ros::MessageEvent<LockstepAck const>& event) {
   const LockstepAck& msg = *event.getConstMessage();
   ParticipantAck ack;
@@ -354,6 +375,9 @@ void SimulatorRos::onAck(const ros::MessageEvent<LockstepAck const>& event) {
   ack.consumes = msg.consumes;
   ack.produced = msg.produced;
   ack.leaving = msg.leaving;
+  for (const std::string& topic : msg.produced)
+    for (const RobotIo& robot : robots_)
+      if (topic == robot.cmd_vel.getTopic()) ++commands_expected_[topic + "@" + ack.node];
   if (gate_.acknowledge(ack))
     ROS_INFO("world_simulator: lockstep: %s joined (node %s, takes in [%s]%s)",
              ack.participant.c_str(), ack.node.c_str(), joined(ack.consumes).c_str(),

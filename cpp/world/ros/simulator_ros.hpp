@@ -13,6 +13,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -60,6 +61,8 @@ class SimulatorRos {
   void waitFor(const Blockers& blockers, const char* what);
   void dropDeparted();
   void onAck(const ros::MessageEvent<LockstepAck const>& event);
+  // "<cmd_vel topic>@<node>" of commands participants said they sent and not yet here.
+  std::vector<std::string> commandBlockers() const;
   void reportLockstep() const;
   void publishStatic();
   void publishState(const ros::Time& stamp);
@@ -92,6 +95,8 @@ class SimulatorRos {
   double physics_wall_ = 0.0, publish_wall_ = 0.0;  // s of wall time stepping, publishing
   uint64_t lockstep_waits_ = 0;
   uint64_t clock_count_ = 0;
+  // commands per "<cmd_vel topic>@<node>": announced in acknowledgements, and received
+  std::map<std::string, uint64_t> commands_expected_, commands_received_;
   int publish_period_ticks_ = 2;
   int clock_period_ticks_ = 10;
   double localization_noise_xy_ = 0.0;

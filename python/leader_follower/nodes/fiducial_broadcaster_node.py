@@ -28,8 +28,9 @@ class FiducialBroadcasterNode:
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.pose_pub = rospy.Publisher('~marker_in_map', PoseStamped, queue_size=1)
         self.last_stamp = None
-        lockstep.Participant().subscribe('/fiducial_transforms', FiducialTransformArray,
-                                         self.on_fiducials, queue_size=5)
+        self.lockstep = lockstep.Participant()
+        self.lockstep.subscribe('/fiducial_transforms', FiducialTransformArray,
+                                self.on_fiducials, queue_size=5)
 
     def run(self):
         if self.report_rate > 0:
@@ -61,6 +62,7 @@ class FiducialBroadcasterNode:
             out.append(t)
         if out:
             self.broadcaster.sendTransform(out)
+            self.lockstep.produced('/tf')
 
     def report(self, _event):
         try:

@@ -52,8 +52,9 @@ class FollowerNode:
                              % (self.heading_source, ', '.join(HEADING_SOURCES)))
         if self.rate <= 0:
             raise ValueError('follower: ~rate = %r must be positive (Hz, sim time)' % self.rate)
+        self.lockstep = lockstep.Participant(start=False)  # joins when its timer starts
         self.buffer = tf2_ros.Buffer()
-        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.listener = lockstep.TransformListener(self.buffer, self.lockstep)
         # ActionClient, not SimpleActionClient: replacing goals often makes the simple client log
         # errors about transitions of the goal it dropped.
         self.client = actionlib.ActionClient(action, MoveBaseAction)
@@ -63,7 +64,6 @@ class FollowerNode:
         rospy.Subscriber('/leader/mission_state', MissionState, self.on_mission_state)
         self.turn_clearance = self.rear_clearance = None
         scan_topic = private('scan_topic', '/follower/scan', where)
-        self.lockstep = lockstep.Participant(start=False)  # joins when its timer starts
         if scan_topic:
             self.lockstep.subscribe(scan_topic, LaserScan, self.on_scan, queue_size=1)
         self.handle = None
@@ -169,6 +169,7 @@ class FollowerNode:
             twist = Twist()
             twist.linear.x, twist.angular.z = command.linear, command.angular
             self.cmd_pub.publish(twist)
+            self.lockstep.produced(self.cmd_pub.resolved_name)
         elif isinstance(command, ModeChange):
             rospy.loginfo('follower: mode %s -> %s: %s', command.previous, command.mode,
                           command.reason)

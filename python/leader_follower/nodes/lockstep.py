@@ -13,12 +13,26 @@ import threading
 import time
 
 import rospy
+import tf2_ros
 from rospy.timer import TimerEvent
 
 from leader_follower.msg import LockstepAck
 
 TOPIC = '/world/lockstep'
 JOIN_POLL = 0.02  # s of wall time between two checks of the connections
+# Timers tick and sleeps wake this far past whole periods of sim time: move_base ticks on
+# whole periods, so a goal sent at a tick is in before its tick and its result after it.
+PHASE = 0.05
+
+
+def tf_stream(node):
+    """The stream of /tf messages one node publishes (/tf has many publishers)."""
+    return '/tf@' + node
+
+
+def _on_grid(time_ns, period_ns, phase_ns):
+    """The first instant at or after time_ns on k * period + phase."""
+    return -((phase_ns - time_ns) // period_ns) * period_ns + phase_ns
 
 
 class Participant:
@@ -31,6 +45,7 @@ class Participant:
         self.name = name or rospy.get_name()
         self._subscribers = list(consumes)
         self.consumes = [s.resolved_name for s in self._subscribers]
+        self._sent = []  # topics published since the last acknowledgement
         self._pub = rospy.Publisher(TOPIC, LockstepAck, queue_size=100, tcp_nodelay=True)
         self._lock = threading.Lock()
         self._next_due = rospy.Time()
@@ -61,11 +76,21 @@ class Participant:
             self.consumes = self.consumes + [subscriber.resolved_name]
         return subscriber
 
+    def produced(self, topic):
+        """It published one message on `topic`; the next acknowledgement says so, so the
+        world waits for it (a command) or its consumers (stamped like the work acknowledged;
+        /tf: tf_stream of this node, for each consumer's TransformListener)."""
+        with self._lock:
+            self._sent.append(tf_stream(rospy.get_name()) if topic == '/tf' else topic)
+
     def done(self, stamp, stream=None, produced=()):
         """The message stamped `stamp` of `stream` (default: the only consumed topic) is
         taken in; `produced` names the topics published for it, with the same stamp."""
         if stream is None:
             stream = self.consumes[0] if len(self.consumes) == 1 else ''
+        if stream and stream not in self.consumes:
+            with self._lock:
+                self.consumes = self.consumes + [stream]
         self._send(stamp, stream=stream, produced=list(produced))
 
     def ticked(self, stamp, next_due):
@@ -80,16 +105,18 @@ class Participant:
 
     def sleep(self, seconds):
         """rospy.sleep that the world waits for: it stops at the wake-up time until the
-        node's next sleep, idle or timer call."""
+        node's next sleep, idle or timer call. Wakes at the first k * seconds + PHASE at or
+        after now + seconds, so the wake-ups do not depend on when the node started."""
         now = rospy.Time.now()
-        target = now + rospy.Duration.from_sec(seconds)
+        step = max(int(round(seconds * 1e9)), 1)
+        target = rospy.Time(nsecs=_on_grid(now.to_nsec() + step, step, int(PHASE * 1e9)))
         self.ticked(now, target)
         self.start()
         self._sleep_until(target.to_nsec())
 
     def timer(self, period, callback):
-        """rospy.Timer(rospy.Duration(period), callback) on a grid of whole periods, each
-        tick acknowledged after the callback. Returns the thread."""
+        """rospy.Timer(rospy.Duration(period), callback) at k * period + PHASE, each tick
+        acknowledged after the callback. Returns the thread."""
         thread = threading.Thread(target=self._run_timer, args=(period, callback),
                                   name='lockstep_timer', daemon=True)
         thread.start()
@@ -99,7 +126,8 @@ class Participant:
         step = int(round(period * 1e9))
         if step <= 0:
             raise ValueError('lockstep timer: period %r must be > 0 s' % period)
-        expected = (rospy.Time.now().to_nsec() // step + 1) * step
+        phase = int(PHASE * 1e9) % step
+        expected = _on_grid(rospy.Time.now().to_nsec() + 1, step, phase)
         self.ticked(rospy.Time.now(), rospy.Time(nsecs=expected))
         self.start()
         last_expected = last_real = None
@@ -107,7 +135,8 @@ class Participant:
             while self._sleep_until(expected):
                 real = rospy.Time.now()
                 if real.to_nsec() - expected > step or real.to_nsec() < expected:
-                    expected = real.to_nsec() // step * step  # time jumped: back on the grid
+                    # time jumped: back on the grid
+                    expected = _on_grid(real.to_nsec() - step + 1, step, phase)
                 current = rospy.Time(nsecs=expected)
                 callback(TimerEvent(last_expected, last_real, current, real, None))
                 last_expected, last_real = current, real
@@ -141,7 +170,8 @@ class Participant:
             return
         with self._lock:
             msg = self._message(stamp)
-        msg.stream, msg.produced = stream, produced or []
+            msg.produced, self._sent = (produced or []) + self._sent, []
+        msg.stream = stream
         self._publish(msg)
 
     def _publish(self, msg):
@@ -156,6 +186,7 @@ class Participant:
                     all(s.get_num_connections() > 0 for s in self._subscribers):
                 with self._lock:
                     self._joined = True
+                    self._sent = []  # sent before the simulator listened: not waited for
                     msg = self._message(rospy.Time.now())
                 self._publish(msg)
                 return
@@ -166,3 +197,21 @@ class Participant:
             msg = self._message(rospy.Time.now())
             msg.leaving = True
             self._publish(msg)
+
+
+class TransformListener(tf2_ros.TransformListener):
+    """tf2_ros.TransformListener whose /tf messages the world waits for, per publisher
+    (tf_stream): a tick at T sees every transform stamped <= T that a participant sent."""
+
+    def __init__(self, buffer, participant, **kwargs):
+        self._participant = participant
+        super().__init__(buffer, **kwargs)
+
+    def callback(self, data):
+        try:
+            super().callback(data)
+        finally:
+            if data.transforms:
+                node = data._connection_header.get('callerid', '')
+                self._participant.done(max(t.header.stamp for t in data.transforms),
+                                       tf_stream(node))

@@ -45,8 +45,15 @@ class LockstepParticipant {
     if (!joined_ || pub_.getNumSubscribers() == 0) return;
     LockstepAck msg = base(stamp);
     msg.stream = topic.empty() && !topics_.empty() ? topics_.front() : topic;
-    msg.produced = produced;
+    msg.produced.insert(msg.produced.begin(), produced.begin(), produced.end());
     pub_.publish(msg);
+  }
+
+  // One message went out on `topic` (a command the world must take in before it steps on);
+  // the next acknowledgement says so.
+  void sent(const std::string& topic) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    sent_.push_back(topic);
   }
 
   // The tick at `stamp` ran; the next one is at `next_due`.
@@ -101,6 +108,7 @@ class LockstepParticipant {
     msg.consumes = topics_;
     std::lock_guard<std::mutex> lock(mutex_);
     msg.next_due = next_due_;
+    msg.produced.swap(sent_);
     return msg;
   }
 
@@ -110,7 +118,9 @@ class LockstepParticipant {
       if (s.getNumPublishers() == 0) return;
     joined_ = true;
     join_timer_.stop();
-    pub_.publish(base(ros::Time::now()));
+    LockstepAck hello = base(ros::Time::now());
+    hello.produced.clear();  // sent before the simulator listened: not waited for
+    pub_.publish(hello);
   }
 
   std::string name_;
@@ -121,6 +131,7 @@ class LockstepParticipant {
   std::atomic<bool> joined_{false};
   std::mutex mutex_;
   ros::Time next_due_;  // zero: no tick pending
+  std::vector<std::string> sent_;
 };
 
 }  // namespace leader_follower
