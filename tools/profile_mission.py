@@ -53,6 +53,8 @@ def sample(pid):
             argv = stream.read().split('\0')
     except OSError:
         return None
+    if not argv[0]:
+        return None  # exiting: no command line any more
     name = next((a.split(':=', 1)[1] for a in argv if a.startswith('__name:=')), None)
     if name is None:
         name = os.path.basename(argv[1] if len(argv) > 1 and 'python' in argv[0] else argv[0])
