@@ -116,35 +116,13 @@ class Participant:
 
     def timer(self, period, callback):
         """rospy.Timer(rospy.Duration(period), callback) at k * period + PHASE, each tick
-        acknowledged after the callback. Returns the thread."""
-        thread = threading.Thread(target=self._run_timer, args=(period, callback),
-                                  name='lockstep_timer', daemon=True)
-        thread.start()
-        return thread
-
-    def _run_timer(self, period, callback):
+        acknowledged after the callback. Returns the timer (shutdown() stops it)."""
         step = int(round(period * 1e9))
         if step <= 0:
             raise ValueError('lockstep timer: period %r must be > 0 s' % period)
-        phase = int(PHASE * 1e9) % step
-        expected = _on_grid(rospy.Time.now().to_nsec() + 1, step, phase)
-        self.ticked(rospy.Time.now(), rospy.Time(nsecs=expected))
-        self.start()
-        last_expected = last_real = None
-        try:
-            while self._sleep_until(expected):
-                real = rospy.Time.now()
-                if real.to_nsec() - expected > step or real.to_nsec() < expected:
-                    # time jumped: back on the grid
-                    expected = _on_grid(real.to_nsec() - step + 1, step, phase)
-                current = rospy.Time(nsecs=expected)
-                callback(TimerEvent(last_expected, last_real, current, real, None))
-                last_expected, last_real = current, real
-                expected += step
-                self.ticked(current, rospy.Time(nsecs=expected))
-        finally:
-            if not rospy.is_shutdown():
-                self.idle()
+        timer = Timer(self, step, callback)
+        timer.start()
+        return timer
 
     @staticmethod
     def _sleep_until(target_ns):
@@ -197,6 +175,40 @@ class Participant:
             msg = self._message(rospy.Time.now())
             msg.leaving = True
             self._publish(msg)
+
+
+class Timer(threading.Thread):
+    """Participant.timer's thread: ticks on its grid until shutdown() or ROS shutdown."""
+
+    def __init__(self, participant, step, callback):
+        super().__init__(name='lockstep_timer', daemon=True)
+        self._participant, self._step, self._callback = participant, step, callback
+        self._stopped = False
+
+    def shutdown(self):
+        self._stopped = True
+
+    def run(self):
+        p, step = self._participant, self._step
+        phase = int(PHASE * 1e9) % step
+        expected = _on_grid(rospy.Time.now().to_nsec() + 1, step, phase)
+        p.ticked(rospy.Time.now(), rospy.Time(nsecs=expected))
+        p.start()
+        last_expected = last_real = None
+        try:
+            while not self._stopped and p._sleep_until(expected) and not self._stopped:
+                real = rospy.Time.now()
+                if real.to_nsec() - expected > step or real.to_nsec() < expected:
+                    # time jumped: back on the grid
+                    expected = _on_grid(real.to_nsec() - step + 1, step, phase)
+                current = rospy.Time(nsecs=expected)
+                self._callback(TimerEvent(last_expected, last_real, current, real, None))
+                last_expected, last_real = current, real
+                expected += step
+                p.ticked(current, rospy.Time(nsecs=expected))
+        finally:
+            if not rospy.is_shutdown():
+                p.idle()
 
 
 class TransformListener(tf2_ros.TransformListener):
