@@ -55,8 +55,9 @@ startup_timeout: 60.0
 respawn_grace: 15.0
 
 # Sim time that does not advance for this many wall seconds (the simulator is paused,
-# stalled or dead) ends the run with outcome error. Default 30.
-stall_timeout: 30.0
+# stalled or dead) ends the run with outcome error. Default 90 (longer than lockstep_startup_timeout, the
+# simulator's wait for the mission's nodes to join at the start).
+stall_timeout: 90.0
 
 # Folder for metrics.json and summary.txt (created if missing; relative to the node's
 # working directory, which roslaunch sets to ROS_HOME). Default ".".

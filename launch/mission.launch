@@ -12,7 +12,10 @@
   <arg name="world_is_path" value="$(eval world.endswith('.yaml'))"/>
   <arg name="waypoints" default="$(eval '' if world_is_path else find('leader_follower') + '/config/waypoints/' + world + '.yaml')"/>
   <arg name="map" default=""/>  <!-- a map_server YAML for navigation instead of the world's -->
-  <arg name="real_time_factor" default="5.0"/>  <!-- 1 = real time, 0 = as fast as possible -->
+  <arg name="real_time_factor" default="5.0"/>  <!-- 1 = real time, max (or 0) = as fast as possible -->
+  <!-- lockstep: the world waits for the mission's nodes, so the results do not depend on the
+       real-time factor or the machine's load (docs/world.md, "Lockstep") -->
+  <arg name="lockstep" default="true"/>
   <arg name="seed" default="0"/>
   <arg name="record" default="true"/>
   <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/leader_follower"/>
@@ -38,6 +41,8 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="publish_map_to_odom" value="$(eval localization == 'ground_truth')"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="lockstep_expect" value="/follower/camera /follower/aruco_detect /leader/move_base /follower/move_base /leader /follower /fiducial_broadcaster /evaluator"/>
   </include>
 
   <include file="$(find leader_follower)/launch/localization.launch">

@@ -38,7 +38,8 @@ def parse_args(argv):
     parser.add_argument('--tours', type=int, default=2, help='random tours per world')
     parser.add_argument('--rooms', type=int, default=4, help='rooms per random tour')
     parser.add_argument('--first-seed', type=int, default=1)
-    parser.add_argument('--real-time-factor', type=float, default=3.0)
+    parser.add_argument('--real-time-factor', default='max',
+                        help="a number, or max (lockstep: as fast as the machine allows)")
     parser.add_argument('--base-port', type=int, default=11611)
     parser.add_argument('--out', default=os.path.join(REPO, 'build', 'bench', 'suite'))
     parser.add_argument('--own-tours', action='store_true', help="also each world's own tour")
@@ -62,7 +63,7 @@ def run_mission(args, world, tour_file, seed, folder):
     command = [sys.executable, os.path.join(REPO, 'python', 'scripts', 'run_trials'),
                '--runs', '1', '--seed', str(seed), '--base-port', str(args.base_port),
                '--out', folder, 'record:=false', 'world:=' + world, 'waypoints:=' + tour_file,
-               'real_time_factor:=%g' % args.real_time_factor, *args.launch_args]
+               'real_time_factor:=%s' % args.real_time_factor, *args.launch_args]
     subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     path = os.path.join(folder, 'run_0', 'metrics.json')
     if not os.path.exists(path):
@@ -123,7 +124,7 @@ def main(argv=None):
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
     load = ', '.join('%.1f' % v for v in os.getloadavg())
     header = ('%s; %s, %d cores (load %s at the end), Python %s; commit %s; camera 640 x 480 '
-              'at 30 Hz; real-time factor %g; %d random tours of %d rooms per world%s.'
+              'at 30 Hz; real-time factor %s; %d random tours of %d rooms per world%s.'
               % (stamp, cpu_model(), os.cpu_count(), load, platform.python_version(), commit(),
                  args.real_time_factor, args.tours, args.rooms,
                  " plus the world's own tour" if args.own_tours else ''))

@@ -67,6 +67,8 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.costmap_publish_frequency),
                                    &MoveBaseRos::onPublishCostmap, this);
   server_->start();
+  lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(),
+                                                    std::vector<ros::Subscriber>{scan_sub_});
   ROS_INFO("move_base: robot frame %s in %s, max_vel_x %.2f m/s; waiting for %s",
            params_.robot_base_frame.c_str(), params_.global_frame.c_str(),
            params_.controller.max_vel_x, params_.map_topic.c_str());
@@ -112,6 +114,7 @@ void MoveBaseRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 void MoveBaseRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  LockstepParticipant::Scope ack(lockstep_.get(), msg->header.stamp);
   geometry_msgs::TransformStamped t;
   try {
     t = tf_buffer_.lookupTransform(params_.global_frame, msg->header.frame_id, msg->header.stamp);
@@ -185,7 +188,10 @@ std::string MoveBaseRos::toGlobal(const geometry_msgs::PoseStamped& in, Pose2D* 
   }
 }
 
-void MoveBaseRos::stopRobot() { cmd_pub_.publish(geometry_msgs::Twist()); }
+void MoveBaseRos::stopRobot() {
+  cmd_pub_.publish(geometry_msgs::Twist());
+  if (lockstep_) lockstep_->sent(cmd_pub_.getTopic());
+}
 
 void MoveBaseRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   // As move_base does: the rviz goal becomes a goal of our own action server.
@@ -223,6 +229,7 @@ void MoveBaseRos::onVelocityRequest(const geometry_msgs::Twist::ConstPtr& msg) {
   out.linear.x = cmd.v;
   out.angular.z = cmd.w;
   cmd_pub_.publish(out);
+  if (lockstep_) lockstep_->sent(cmd_pub_.getTopic());
 }
 
 void MoveBaseRos::onGoal() {
@@ -272,7 +279,10 @@ void MoveBaseRos::onPreempt() {
   server_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
 }
 
-void MoveBaseRos::onControl(const ros::TimerEvent&) {
+void MoveBaseRos::onControl(const ros::TimerEvent& event) {
+  LockstepParticipant::TickScope ack(
+      lockstep_.get(), event.current_expected,
+      event.current_expected + ros::Duration(1.0 / params_.controller_frequency));
   const double now = ros::Time::now().toSec();
   const double period = 1.0 / params_.controller_frequency;
   const double dt =
@@ -323,6 +333,7 @@ void MoveBaseRos::onControl(const ros::TimerEvent&) {
   cmd.linear.x = step.cmd.v;
   cmd.angular.z = step.cmd.w;
   cmd_pub_.publish(cmd);
+  if (lockstep_) lockstep_->sent(cmd_pub_.getTopic());
   move_base_msgs::MoveBaseFeedback feedback;
   feedback.base_position.header.stamp = ros::Time::now();
   feedback.base_position.header.frame_id = params_.global_frame;

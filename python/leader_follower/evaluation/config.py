@@ -27,7 +27,7 @@ class EvaluatorConfig:
     watch_nodes: tuple = ()
     startup_timeout: float = 60.0
     respawn_grace: float = 15.0
-    stall_timeout: float = 30.0
+    stall_timeout: float = 90.0
 
 
 _POSITIVE = ('loss_timeout', 'room_tolerance', 'sample_period', 'time_limit',

@@ -27,6 +27,7 @@ from leader_follower.evaluation.summary import format_table, summary_rows, write
     write_json
 from leader_follower.msg import ContactEvent, FiducialTransformArray, FollowerMode, \
     MissionState
+from leader_follower.nodes import lockstep
 
 TICK = 0.1  # s of sim time between two checks of the end condition
 WATCH_PERIOD = 1.0  # s of wall time between two rounds of the watchdogs
@@ -64,7 +65,7 @@ class EvaluatorNode:
                              self._on_fiducials, queue_size=50),
         ]
         self.estimates = EstimateSampler({'leader': leader, 'follower': follower})
-        self.timer = rospy.Timer(rospy.Duration(TICK), self._on_tick)
+        self.timer = lockstep.Participant().timer(TICK, self._on_tick)
         self.nodes = NodeWatch(config.watch_nodes, config.startup_timeout,
                                config.respawn_grace)
         self._master = rosgraph.Master(rospy.get_name())

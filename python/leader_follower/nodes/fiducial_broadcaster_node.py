@@ -6,6 +6,7 @@ from geometry_msgs.msg import PoseStamped, TransformStamped
 from leader_follower.fiducial_frames import Detection, FiducialFrames
 from leader_follower.goal_geometry import face_yaw_in_map
 from leader_follower.msg import FiducialTransformArray
+from leader_follower.nodes import lockstep
 from leader_follower.nodes.common import guarded, main_exit, private
 
 
@@ -27,8 +28,9 @@ class FiducialBroadcasterNode:
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.pose_pub = rospy.Publisher('~marker_in_map', PoseStamped, queue_size=1)
         self.last_stamp = None
-        rospy.Subscriber('/fiducial_transforms', FiducialTransformArray,
-                         guarded(self.on_fiducials, where), queue_size=5)
+        self.lockstep = lockstep.Participant()
+        self.lockstep.subscribe('/fiducial_transforms', FiducialTransformArray,
+                                guarded(self.on_fiducials, where), queue_size=5)
 
     def run(self):
         if self.report_rate > 0:
@@ -65,6 +67,7 @@ class FiducialBroadcasterNode:
             except rospy.ROSException:  # the node shut down while this message was handled
                 if not rospy.is_shutdown():
                     raise
+            self.lockstep.produced('/tf')
 
     def report(self, _event):
         try:

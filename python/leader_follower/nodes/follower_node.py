@@ -1,6 +1,8 @@
 """follower: follows the leader's marker with move_base goals (following.machine does the
 logic); its own velocity commands (search turns, facing the leader, backing off) go to
 ~cmd_vel_topic, relative to the robot's namespace /<~robot>/ unless absolute."""
+import time
+
 import actionlib
 import rospy
 import tf2_ros
@@ -18,6 +20,7 @@ from leader_follower.following.types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, N
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FollowerMode, MissionState
+from leader_follower.nodes import lockstep
 from leader_follower.nodes.common import dataclass_params, guarded, main_exit, private
 from leader_follower.transforms import quaternion_from_yaw
 
@@ -51,8 +54,9 @@ class FollowerNode:
                              % (self.heading_source, ', '.join(HEADING_SOURCES)))
         if self.rate <= 0:
             raise ValueError('follower: ~rate = %r must be positive (Hz, sim time)' % self.rate)
+        self.lockstep = lockstep.Participant(start=False)  # joins when its timer starts
         self.buffer = tf2_ros.Buffer()
-        self.listener = tf2_ros.TransformListener(self.buffer)
+        self.listener = lockstep.TransformListener(self.buffer, self.lockstep)
         # ActionClient, not SimpleActionClient: replacing goals often makes the simple client log
         # errors about transitions of the goal it dropped.
         self.client = actionlib.ActionClient(action, MoveBaseAction)
@@ -70,7 +74,8 @@ class FollowerNode:
         self.turn_clearance = self.rear_clearance = None
         scan_topic = private('scan_topic', '/follower/scan', where)
         if scan_topic:
-            rospy.Subscriber(scan_topic, LaserScan, guarded(self.on_scan, where), queue_size=1)
+            self.lockstep.subscribe(scan_topic, LaserScan, guarded(self.on_scan, where),
+                                    queue_size=1)
         self.handle = None
         self.reported = None          # the failed goal handle already logged
         self.leader = None
@@ -80,13 +85,13 @@ class FollowerNode:
 
     def run(self):
         while not rospy.is_shutdown() and rospy.get_time() == 0:
-            rospy.sleep(0.05)  # no /clock yet
+            time.sleep(0.05)  # no /clock yet (wall time: sim time may stand still in lockstep)
         if not self.client.wait_for_server(rospy.Duration(self.server_timeout)):
             rospy.logwarn('follower: no move_base action server yet; goals wait for it')
         self.machine = FollowerMachine(self.params, rospy.get_time())
         self.publish_mode(self.machine.mode, self.machine.reason)
         rospy.loginfo('follower: mode %s: %s', self.machine.mode, self.machine.reason)
-        rospy.Timer(rospy.Duration(1.0 / self.rate), guarded(self.tick, 'follower'), reset=True)
+        self.lockstep.timer(1.0 / self.rate, guarded(self.tick, 'follower'))
         rospy.spin()
         return 0
 
@@ -176,6 +181,7 @@ class FollowerNode:
             twist = Twist()
             twist.linear.x, twist.angular.z = command.linear, command.angular
             self.cmd_pub.publish(twist)
+            self.lockstep.produced(self.cmd_pub.resolved_name)
         elif isinstance(command, ModeChange):
             rospy.loginfo('follower: mode %s -> %s: %s', command.previous, command.mode,
                           command.reason)
