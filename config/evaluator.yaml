@@ -55,8 +55,8 @@ startup_timeout: 60.0
 respawn_grace: 15.0
 
 # Sim time that does not advance for this many wall seconds (the simulator is paused,
-# stalled or dead) ends the run with outcome error. Default 90 (longer than lockstep_startup_timeout, the
-# simulator's wait for the mission's nodes to join at the start).
+# stalled or dead) ends the run with outcome error. Default 90 (longer than
+# lockstep_startup_timeout, the simulator's wait for the nodes to join at the start).
 stall_timeout: 90.0
 
 # Folder for metrics.json and summary.txt (created if missing; relative to the node's
