@@ -76,7 +76,7 @@ void refineCornersByEdges(const cv::Mat& grey, int modules, const PinholeCamera*
   cv::Mat d;
   if (undistort) {
     k = cv::Matx33d(camera->fx, 0, camera->cx, 0, camera->fy, camera->cy, 0, 0, 1);
-    d = cv::Mat(std::vector<double>(camera->distortion.begin(), camera->distortion.end()));
+    d = cv::Mat(std::vector<double>(camera->distortion.begin(), camera->distortion.end()), true);
   }
   for (int iteration = 0; iteration < kIterations; ++iteration) {
     cv::Vec3d lines[4];
