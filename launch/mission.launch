@@ -14,6 +14,8 @@
   <arg name="camera_width" default="640"/>
   <arg name="camera_height" default="480"/>
   <arg name="camera_rate" default="30.0"/>     <!-- Hz, sim time -->
+  <!-- the R200's noise, blur, distortion, exposure, latency, jitter and drops (config/camera.yaml) -->
+  <arg name="camera_effects" default="true"/>
   <arg name="following_distance" default="0.8"/>
   <arg name="heading_source" default="marker"/>
   <arg name="bag_camera_rate" default="2.0"/>   <!-- Hz of the camera images in the bag -->
@@ -34,6 +36,8 @@
     <arg name="width" value="$(arg camera_width)"/>
     <arg name="height" value="$(arg camera_height)"/>
     <arg name="rate" value="$(arg camera_rate)"/>
+    <arg name="effects" value="$(arg camera_effects)"/>
+    <arg name="seed" value="$(arg seed)"/>
   </include>
 
   <include file="$(find leader_follower)/launch/navigation.launch">

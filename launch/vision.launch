@@ -1,7 +1,10 @@
 <launch>
   <!-- The follower's camera and ArUco detector in one nodelet manager, so the rendered image
        reaches the detector as a shared pointer, without a copy or serialisation.
-       world: a world file name under config/worlds/ (without .yaml) or a path to one. -->
+       world: a world file name under config/worlds/ (without .yaml) or a path to one.
+       effects: the camera's R200 effects (config/camera.yaml); false gives clean pinhole
+       images delivered at once. seed: seeds their randomness (give the world's seed).
+       A bad parameter or world file stops the launch (both nodelets are required). -->
   <arg name="robot" default="follower"/>
   <arg name="world" default="small_house"/>
   <arg name="world_file" default="$(eval world if world.endswith('.yaml') else find('leader_follower') + '/config/worlds/' + world + '.yaml')"/>
@@ -11,6 +14,8 @@
   <arg name="dictionary" default="0"/>
   <arg name="fiducial_len" default="0.15"/>
   <arg name="publish_images" default="false"/>
+  <arg name="effects" default="true"/>
+  <arg name="seed" default="0"/>
 
   <param name="/use_sim_time" value="true"/>
   <group ns="$(arg robot)">
@@ -24,6 +29,8 @@
       <param name="width" value="$(arg width)"/>
       <param name="height" value="$(arg height)"/>
       <param name="rate" value="$(arg rate)"/>
+      <param name="effects" value="$(arg effects)"/>
+      <param name="seed" value="$(arg seed)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="aruco_detect" output="screen" required="true"
           args="load leader_follower/ArucoDetect vision_manager">

@@ -6,6 +6,7 @@ set_target_properties(leader_follower_aruco_compat PROPERTIES POSITION_INDEPENDE
 
 add_library(leader_follower_renderer
   appearance.cpp
+  camera_effects.cpp
   marker_texture.cpp
   renderer.cpp
   renderer_objects.cpp
@@ -13,7 +14,7 @@ add_library(leader_follower_renderer
 target_include_directories(leader_follower_renderer PUBLIC ${LF_INCLUDE_DIR})
 target_link_libraries(leader_follower_renderer
   PUBLIC leader_follower_core Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE leader_follower_aruco_compat yaml-cpp)
+  PRIVATE opencv_calib3d leader_follower_aruco_compat yaml-cpp)
 
 add_library(leader_follower_detector
   corner_refine.cpp
@@ -31,7 +32,8 @@ install(TARGETS leader_follower_renderer leader_follower_detector
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 # The ROS edge: both nodelets in one library; each node loads its nodelet in-process.
-add_library(leader_follower_vision_nodelets ros/camera_nodelet.cpp ros/aruco_detect_nodelet.cpp)
+add_library(leader_follower_vision_nodelets ros/camera_nodelet.cpp ros/camera_parameters.cpp
+  ros/aruco_detect_nodelet.cpp)
 lf_add_ros_target(leader_follower_vision_nodelets)
 target_link_libraries(leader_follower_vision_nodelets leader_follower_renderer
   leader_follower_detector opencv_aruco)
@@ -51,13 +53,14 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vision
     test/test_appearance.cpp
     test/test_fiducial_params.cpp
-    test/test_frame_clock.cpp
+    test/test_camera_effects.cpp
+    test/test_frame_schedule.cpp
     test/test_round_trip.cpp
     test/test_occlusion.cpp
     test/test_real_images.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_vision leader_follower_renderer leader_follower_detector
-    leader_follower_aruco_compat opencv_calib3d opencv_imgcodecs gtest_main)
+    leader_follower_aruco_compat opencv_calib3d opencv_imgcodecs yaml-cpp gtest_main)
   target_include_directories(test_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_vision PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

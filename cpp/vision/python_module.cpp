@@ -48,13 +48,15 @@ class PyRenderer {
   py::array_t<uint8_t> render(const std::vector<std::pair<std::string, Eigen::Matrix4d>>& robots,
                               const std::vector<lv::MarkerPlate>& plates,
                               const Eigen::Matrix4d& camera_in_map, const lv::PinholeCamera& camera,
-                              const std::string& skip_robot) {
+                              const std::string& skip_robot, const Eigen::Vector3d& linear,
+                              const Eigen::Vector3d& angular) {
     lv::Scene scene;
     for (const auto& [name, pose] : robots) scene.robots.push_back({name, isometry(pose)});
     scene.plates = plates;
     {
       py::gil_scoped_release release;
-      renderer_.render(scene, isometry(camera_in_map), camera, skip_robot, &image_);
+      renderer_.render(scene, isometry(camera_in_map), camera, skip_robot, &image_,
+                       lv::CameraMotion{linear, angular});
     }
     return toArray(image_);
   }
@@ -111,6 +113,17 @@ PYBIND11_MODULE(_vision, m) {
       .def_readwrite("border", &lv::MarkerPlate::border);
 
   m.def(
+      "camera_motion",
+      [](const Eigen::Matrix4d& camera_in_map, const Eigen::Vector3d& body_position,
+         const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+        const lv::CameraMotion m =
+            lv::cameraMotion(isometry(camera_in_map), body_position, linear, angular);
+        return py::make_tuple(m.linear, m.angular);
+      },
+      py::arg("camera_in_map"), py::arg("body_position"), py::arg("linear"), py::arg("angular"),
+      "(linear, angular) of the optical frame, in it, for a body moving at linear (m/s, map) "
+      "and angular (rad/s, map).");
+  m.def(
       "waffle_camera_mount", []() { return lv::waffleCameraMount().matrix(); },
       "base_footprint -> camera_rgb_optical_frame of the Waffle, 4x4.");
   m.def(
@@ -129,15 +142,40 @@ PYBIND11_MODULE(_vision, m) {
                   })
       .def("render", &PyRenderer::render, py::arg("robots"), py::arg("plates"),
            py::arg("camera_in_map"), py::arg("camera"), py::arg("skip_robot") = "",
-           "Render RGB (HxWx3 uint8); robots: [(name, 4x4 base_footprint pose in map)].")
+           py::arg("linear") = Eigen::Vector3d::Zero(),
+           py::arg("angular") = Eigen::Vector3d::Zero(),
+           "Render RGB (HxWx3 uint8); robots: [(name, 4x4 base_footprint pose in map)]; linear "
+           "(m/s) and angular (rad/s): the camera's own velocity in its optical frame.")
       .def(
           "set_effects",
-          [](PyRenderer& r, double noise_sd, double blur_sigma, double brightness, double offset,
-             unsigned seed) {
-            r.get().setEffects({noise_sd, blur_sigma, brightness, offset, seed});
+          [](PyRenderer& r, double read_noise_sd, double shot_noise_gain, double blur_sigma,
+             double exposure_time, double vignetting, double brightness, double offset,
+             bool auto_exposure, double exposure_target, double exposure_speed,
+             double exposure_min_gain, double exposure_max_gain, unsigned seed) {
+            lv::SensorEffects e;
+            e.read_noise_sd = read_noise_sd;
+            e.shot_noise_gain = shot_noise_gain;
+            e.blur_sigma = blur_sigma;
+            e.exposure_time = exposure_time;
+            e.vignetting = vignetting;
+            e.brightness = brightness;
+            e.offset = offset;
+            e.auto_exposure = auto_exposure;
+            e.exposure_target = exposure_target;
+            e.exposure_speed = exposure_speed;
+            e.exposure_min_gain = exposure_min_gain;
+            e.exposure_max_gain = exposure_max_gain;
+            e.seed = seed;
+            r.get().setEffects(e);
           },
-          py::arg("noise_sd") = 0.0, py::arg("blur_sigma") = 0.0, py::arg("brightness") = 1.0,
-          py::arg("offset") = 0.0, py::arg("seed") = 1);
+          py::arg("read_noise_sd") = 0.0, py::arg("shot_noise_gain") = 0.0,
+          py::arg("blur_sigma") = 0.0, py::arg("exposure_time") = 0.0, py::arg("vignetting") = 0.0,
+          py::arg("brightness") = 1.0, py::arg("offset") = 0.0, py::arg("auto_exposure") = false,
+          py::arg("exposure_target") = 0.45, py::arg("exposure_speed") = 0.3,
+          py::arg("exposure_min_gain") = 0.25, py::arg("exposure_max_gain") = 4.0,
+          py::arg("seed") = 1, "Sensor effects (SensorEffects; units in config/camera.yaml).")
+      .def_property_readonly("exposure_gain",
+                             [](PyRenderer& r) { return r.get().effects().exposureGain(); });
 
   py::class_<lv::FiducialDetection>(m, "FiducialDetection")
       .def_readonly("id", &lv::FiducialDetection::id)

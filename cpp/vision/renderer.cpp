@@ -23,7 +23,10 @@ bool inside(const WallRegion& region, double x, double y) {
 }  // namespace
 
 Renderer::Renderer(OccupancyMap map, Appearance appearance, bool unknown_is_solid)
-    : map_(std::move(map)), appearance_(std::move(appearance)), columns_(new Columns) {
+    : map_(std::move(map)),
+      appearance_(std::move(appearance)),
+      effects_(new CameraEffects),
+      columns_(new Columns) {
   colours_.push_back(appearance_.dark_walls ? appearance_.dark_wall_colour
                                             : appearance_.wall_colour);
   for (const WallRegion& region : appearance_.regions)
@@ -128,9 +131,25 @@ void Renderer::fillBackground(const Columns& columns, double camera_z, cv::Mat* 
   }
 }
 
+void Renderer::setEffects(const SensorEffects& effects) {
+  effects_ = std::make_unique<CameraEffects>(effects);
+}
+
 void Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera_in_map,
-                      const PinholeCamera& camera, const std::string& skip_robot,
-                      cv::Mat* rgb) const {
+                      const PinholeCamera& camera, const std::string& skip_robot, cv::Mat* rgb,
+                      const CameraMotion& motion) const {
+  const PinholeCamera ideal = effects_->idealCamera(camera);
+  if (!effects_->active() && ideal.width == camera.width && ideal.height == camera.height) {
+    renderPinhole(scene, camera_in_map, camera, skip_robot, rgb);
+    return;
+  }
+  renderPinhole(scene, camera_in_map, ideal, skip_robot, &ideal_);
+  effects_->apply(ideal_, depth_, camera, motion, rgb);
+}
+
+void Renderer::renderPinhole(const Scene& scene, const Eigen::Isometry3d& camera_in_map,
+                             const PinholeCamera& camera, const std::string& skip_robot,
+                             cv::Mat* rgb) const {
   const Eigen::Matrix3d rotation = camera_in_map.linear();
   if (std::abs(rotation(2, 1) + 1.0) > kLevelTolerance)
     throw std::invalid_argument(
@@ -159,19 +178,6 @@ void Renderer::render(const Scene& scene, const Eigen::Isometry3d& camera_in_map
     const auto it = robots.find(plate.robot);
     if (it == robots.end()) continue;
     drawPlate(plate, map_to_camera * it->second->pose * plate.offset, columns, rgb, &depth_);
-  }
-  applyEffects(rgb);
-}
-
-void Renderer::applyEffects(cv::Mat* rgb) const {
-  if (effects_.brightness != 1.0 || effects_.offset != 0.0)
-    rgb->convertTo(*rgb, -1, effects_.brightness, effects_.offset);
-  if (effects_.blur_sigma > 0.0) cv::GaussianBlur(*rgb, *rgb, cv::Size(0, 0), effects_.blur_sigma);
-  if (effects_.noise_sd > 0.0) {
-    cv::RNG rng(effects_.seed + frame_++);
-    cv::Mat noise(rgb->size(), CV_16SC3);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, effects_.noise_sd);
-    cv::add(*rgb, noise, *rgb, cv::noArray(), CV_8U);
   }
 }
 

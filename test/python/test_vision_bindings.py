@@ -58,7 +58,7 @@ def test_sensor_effects_change_the_image_but_keep_the_marker():
     camera = _vision.PinholeCamera.from_hfov(640, 480)
     robots, plates, camera_in_map, _ = leader_view(1.0)
     clean = renderer.render(robots, plates, camera_in_map, camera, 'follower')
-    renderer.set_effects(noise_sd=4.0, blur_sigma=0.7, brightness=0.6)
+    renderer.set_effects(read_noise_sd=4.0, blur_sigma=0.7, brightness=0.6)
     noisy = renderer.render(robots, plates, camera_in_map, camera, 'follower')
     assert noisy.mean() < 0.7 * clean.mean()
     assert np.abs(noisy.astype(int) - clean.astype(int)).max() > 20

@@ -22,25 +22,24 @@ namespace vision {
 // FiducialDetector.
 class ArucoDetectNodelet : public nodelet::Nodelet {
  public:
+  // A bad parameter is logged in one line and thrown: the nodelet does not load (`nodelet
+  // load` exits non-zero, which ends a launch that requires it).
   void onInit() override {
+    try {
+      init();
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
+  }
+
+ private:
+  void init() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    DetectorConfig config;
-    config.dictionary = pnh.param("dictionary", 7);
-    config.fiducial_len = pnh.param("fiducial_len", 0.14);
-    config.do_pose_estimation = pnh.param("do_pose_estimation", true);
-    config.track_regions = pnh.param("track_regions", true);
+    const DetectorConfig config = readConfig(pnh);
     publish_images_ = pnh.param("publish_images", false);
-    try {
-      config.ignore_fiducials =
-          parseIgnoreFiducials(pnh.param<std::string>("ignore_fiducials", ""));
-      config.fiducial_len_override =
-          parseFiducialLenOverride(pnh.param<std::string>("fiducial_len_override", ""));
-      detector_ = std::make_unique<FiducialDetector>(config);
-    } catch (const std::exception& e) {
-      NODELET_FATAL("aruco_detect: %s; not detecting", e.what());
-      return;
-    }
+    detector_ = std::make_unique<FiducialDetector>(config);
     vertices_pub_ = nh.advertise<FiducialArray>("/fiducial_vertices", 1);
     transforms_pub_ = nh.advertise<FiducialTransformArray>("/fiducial_transforms", 1);
     if (publish_images_) images_pub_ = nh.advertise<sensor_msgs::Image>("/fiducial_images", 1);
@@ -51,7 +50,25 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
                  config.dictionary, config.fiducial_len, image_sub_.getTopic().c_str());
   }
 
- private:
+  static DetectorConfig readConfig(const ros::NodeHandle& pnh) {
+    DetectorConfig config;
+    config.dictionary = pnh.param("dictionary", 7);
+    config.fiducial_len = pnh.param("fiducial_len", 0.14);
+    config.do_pose_estimation = pnh.param("do_pose_estimation", true);
+    config.track_regions = pnh.param("track_regions", true);
+    const std::string ignore = pnh.param<std::string>("ignore_fiducials", "");
+    const std::string lengths = pnh.param<std::string>("fiducial_len_override", "");
+    try {
+      config.ignore_fiducials = parseIgnoreFiducials(ignore);
+      config.fiducial_len_override = parseFiducialLenOverride(lengths);
+      FiducialDetector check(config);  // the dictionary and the lengths
+    } catch (const std::exception& e) {
+      throw std::runtime_error("aruco_detect: parameters of " + pnh.getNamespace() + ": " +
+                               e.what());
+    }
+    return config;
+  }
+
   void onInfo(const sensor_msgs::CameraInfoConstPtr& info) {
     if (info->K[0] == 0.0 || info->K[4] == 0.0) {
       NODELET_WARN_THROTTLE(5.0, "aruco_detect: CameraInfo has invalid intrinsics (K all zeros)");

@@ -12,8 +12,10 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <set>
 
+#include "camera_parameters.hpp"
+#include "leader_follower/core/config_error.hpp"
 #include "leader_follower/core/occupancy_map.hpp"
-#include "leader_follower/vision/frame_clock.hpp"
+#include "leader_follower/vision/frame_schedule.hpp"
 #include "leader_follower/vision/renderer.hpp"
 
 namespace leader_follower {
@@ -39,13 +41,37 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Transform& tf) {
   return toEigen(p);
 }
 
+// A planar pose advanced by dt s at the twist of /world/state (map frame).
+Eigen::Isometry3d movedOn(const Eigen::Isometry3d& pose, const geometry_msgs::Twist& twist,
+                          double dt) {
+  Eigen::Isometry3d moved = pose;
+  moved.translation() += dt * Eigen::Vector3d(twist.linear.x, twist.linear.y, 0.0);
+  moved.linear() =
+      Eigen::AngleAxisd(dt * twist.angular.z, Eigen::Vector3d::UnitZ()) * pose.linear();
+  return moved;
+}
+
 }  // namespace
 
-// Renders the world from a robot's camera whenever /world/state has advanced by one frame
-// period of sim time; the image carries the stamp of the state it shows.
+// Renders the world from a robot's camera as a real driver delivers it: frames captured on
+// the camera's own clock (FrameSchedule: rate, jitter, drops) between two /world/state
+// messages, the scene moved to the capture instant, stamped at capture and published after
+// the capture-to-publish latency. The sensor effects and distortion are the renderer's.
 class CameraNodelet : public nodelet::Nodelet {
  public:
+  // A bad parameter or world file is logged in one line and thrown: the nodelet does not load
+  // (`nodelet load` exits non-zero, which ends a launch that requires it).
   void onInit() override {
+    try {
+      init();
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
+  }
+
+ private:
+  void init() {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string ns = nh.getNamespace();
@@ -53,49 +79,36 @@ class CameraNodelet : public nodelet::Nodelet {
     robot_ = pnh.param<std::string>("robot", ns);
     frame_id_ = pnh.param<std::string>("frame_id", robot_ + "_tf/camera_rgb_optical_frame");
     base_frame_ = pnh.param<std::string>("base_frame", robot_ + "_tf/base_footprint");
-    const int width = pnh.param("width", 640), height = pnh.param("height", 480);
-    const double hfov = pnh.param("hfov", 1.3439), rate = pnh.param("rate", 30.0);
-    SensorEffects effects;
-    effects.noise_sd = pnh.param("noise_sd", 0.0);
-    effects.blur_sigma = pnh.param("blur_sigma", 0.0);
-    effects.brightness = pnh.param("brightness", 1.0);
-    effects.offset = pnh.param("brightness_offset", 0.0);
-    const std::string world_file = pnh.param<std::string>("world_file", "");
-    if (width < 16 || height < 16 || width > 8192 || height > 8192 || !(hfov > 0.1) ||
-        !(hfov < 3.0) || !(rate > 0.0) || effects.noise_sd < 0 || effects.blur_sigma < 0 ||
-        effects.brightness < 0) {
-      NODELET_FATAL(
-          "camera: bad parameters (width %d, height %d in [16, 8192], hfov %.3f rad "
-          "in (0.1, 3), rate %.2f Hz > 0, noise_sd, blur_sigma, brightness >= 0); "
-          "not publishing",
-          width, height, hfov, rate);
-      return;
-    }
-    if (world_file.empty()) {
-      NODELET_FATAL("camera: parameter ~world_file is not set; not publishing");
-      return;
-    }
+    const CameraParameters params = readCameraParameters(pnh);
     try {
-      const WorldView view = loadWorldView(world_file);
+      const WorldView view = loadWorldView(params.world_file);
       renderer_ = std::make_unique<Renderer>(loadOccupancyMap(view.map_yaml), view.appearance,
                                              view.unknown_is_solid);
+    } catch (const ConfigError& e) {
+      if (!e.key().empty() || e.file() != params.world_file)
+        throw std::runtime_error(std::string("camera: ") + e.what());
+      // The file itself: name the parameter that gave it.
+      const std::string why = std::string(e.what()).substr(e.file().size() + 4);
+      throw std::runtime_error("camera: parameter " + pnh.resolveName("world_file") + " = '" +
+                               params.world_file + "': " + why);
     } catch (const std::exception& e) {
-      NODELET_FATAL("camera: %s; not publishing", e.what());
-      return;
+      throw std::runtime_error(std::string("camera: ") + e.what());
     }
-    renderer_->setEffects(effects);
-    camera_ = PinholeCamera::fromHorizontalFov(width, height, hfov);
-    clock_ = std::make_unique<FrameClock>(rate);
+    renderer_->setEffects(params.effects);
+    camera_ = params.camera;
+    schedule_ = std::make_unique<FrameSchedule<sensor_msgs::ImagePtr>>(params.timing);
+    release_timer_ = nh.createTimer(
+        ros::Duration(0.01), [this](const ros::TimerEvent&) { onReleaseTimer(); }, true, false);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh);
     image_pub_ = nh.advertise<sensor_msgs::Image>("camera/rgb/image_raw", 1);
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera/rgb/camera_info", 1);
     state_sub_ = nh.subscribe("/world/state", 1, &CameraNodelet::onState, this,
                               ros::TransportHints().tcpNoDelay());
-    NODELET_INFO("camera: %dx%d at %.1f Hz (sim time) for robot '%s', world %s", width, height,
-                 rate, robot_.c_str(), world_file.c_str());
+    NODELET_INFO("camera: %dx%d at %.1f Hz (sim time) for robot '%s', world %s, effects %s",
+                 camera_.width, camera_.height, params.timing.rate, robot_.c_str(),
+                 params.world_file.c_str(), params.effects_on ? "on" : "off");
   }
 
- private:
   bool lookUpMount() {
     if (have_mount_) return true;
     try {
@@ -108,11 +121,11 @@ class CameraNodelet : public nodelet::Nodelet {
     return have_mount_;
   }
 
-  Scene sceneOf(const WorldState& state, const Eigen::Isometry3d** own) {
+  Scene sceneOf(const WorldState& state, double dt, const Eigen::Isometry3d** own) {
     Scene scene;
     *own = nullptr;
     for (const RobotState& robot : state.robots)
-      scene.robots.push_back({robot.name, toEigen(robot.pose)});
+      scene.robots.push_back({robot.name, movedOn(toEigen(robot.pose), robot.twist, dt)});
     for (const RobotBody& body : scene.robots)
       if (body.name == robot_) *own = &body.pose;
     for (const leader_follower::MarkerPlate& plate : state.plates) {
@@ -139,16 +152,38 @@ class CameraNodelet : public nodelet::Nodelet {
   }
 
   void onState(const WorldStateConstPtr& state) {
-    if (!lookUpMount() || !clock_->due(state->header.stamp.toSec())) return;
+    const double stamp = state->header.stamp.toSec();
+    if (stamp < last_stamp_) {
+      release_timer_.stop();
+      release_armed_ = false;
+    }
+    last_stamp_ = stamp;
+    double capture = 0.0;
+    if (!lookUpMount() || !schedule_->capture(stamp, &capture)) return;
     if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
+    sensor_msgs::ImagePtr image = renderAt(*state, capture);
+    if (!image) return;
+    const double publish = schedule_->hold(capture, image);
+    if (publish <= stamp + 1e-9)
+      publishDue(stamp);
+    else if (!release_armed_)
+      armReleaseTimer(publish);
+  }
+
+  // The scene of `state` moved on by each robot's velocity to the capture instant.
+  sensor_msgs::ImagePtr renderAt(const WorldState& state, double capture) {
+    const double dt = capture - state.header.stamp.toSec();
     const Eigen::Isometry3d* own = nullptr;
-    const Scene scene = sceneOf(*state, &own);
+    const Scene scene = sceneOf(state, dt, &own);
     if (!own) {
       NODELET_WARN_THROTTLE(5.0, "camera: robot '%s' is not in /world/state", robot_.c_str());
-      return;
+      return nullptr;
     }
+    const RobotState* own_state = nullptr;
+    for (const RobotState& robot : state.robots)
+      if (robot.name == robot_) own_state = &robot;
     auto image = boost::make_shared<sensor_msgs::Image>();
-    image->header.stamp = state->header.stamp;
+    image->header.stamp = ros::Time(capture);
     image->header.frame_id = frame_id_;
     image->width = camera_.width;
     image->height = camera_.height;
@@ -156,13 +191,39 @@ class CameraNodelet : public nodelet::Nodelet {
     image->step = 3 * camera_.width;
     image->data.resize(static_cast<size_t>(image->step) * camera_.height);
     cv::Mat pixels(camera_.height, camera_.width, CV_8UC3, image->data.data());
+    const Eigen::Isometry3d camera_in_map = *own * mount_;
+    const CameraMotion motion =
+        cameraMotion(camera_in_map, own->translation(),
+                     Eigen::Vector3d(own_state->twist.linear.x, own_state->twist.linear.y, 0.0),
+                     Eigen::Vector3d(0.0, 0.0, own_state->twist.angular.z));
     try {
-      renderer_->render(scene, *own * mount_, camera_, robot_, &pixels);
+      renderer_->render(scene, camera_in_map, camera_, robot_, &pixels, motion);
     } catch (const std::exception& e) {
       NODELET_ERROR_THROTTLE(5.0, "camera: cannot render: %s", e.what());
-      return;
+      return nullptr;
     }
-    image_pub_.publish(sensor_msgs::ImageConstPtr(image));
+    return image;
+  }
+
+  void armReleaseTimer(double publish) {
+    release_timer_.stop();
+    release_timer_.setPeriod(ros::Duration(std::max(1e-4, publish - ros::Time::now().toSec())));
+    release_timer_.start();
+    release_armed_ = true;
+  }
+
+  void onReleaseTimer() {
+    release_armed_ = false;
+    publishDue(std::max(ros::Time::now().toSec(), last_stamp_));
+    if (schedule_->holding()) armReleaseTimer(schedule_->nextRelease());
+  }
+
+  void publishDue(double now) {
+    for (const sensor_msgs::ImagePtr& image : schedule_->release(now)) publishFrame(image);
+  }
+
+  void publishFrame(const sensor_msgs::ImageConstPtr& image) {
+    image_pub_.publish(image);
     info_pub_.publish(cameraInfo(image->header));
   }
 
@@ -182,7 +243,10 @@ class CameraNodelet : public nodelet::Nodelet {
   std::unique_ptr<Renderer> renderer_;
   PinholeCamera camera_;
   std::string robot_, frame_id_, base_frame_;
-  std::unique_ptr<FrameClock> clock_;
+  std::unique_ptr<FrameSchedule<sensor_msgs::ImagePtr>> schedule_;
+  ros::Timer release_timer_;
+  bool release_armed_ = false;
+  double last_stamp_ = 0.0;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   Eigen::Isometry3d mount_ = Eigen::Isometry3d::Identity();

@@ -142,7 +142,7 @@ TEST(RoundTrip, BackFaceOfALeaderDrivingAway) {
 TEST(RoundTrip, SensorEffectsKeepThePose) {
   Renderer renderer(test::roomMap(), Appearance(), true);
   SensorEffects effects;
-  effects.noise_sd = 3.0;
+  effects.read_noise_sd = 3.0;
   effects.blur_sigma = 0.7;
   effects.brightness = 0.7;
   renderer.setEffects(effects);

@@ -10,6 +10,7 @@
 
 #include "leader_follower/core/occupancy_map.hpp"
 #include "leader_follower/vision/appearance.hpp"
+#include "leader_follower/vision/camera_effects.hpp"
 #include "leader_follower/vision/camera_model.hpp"
 #include "leader_follower/vision/scene.hpp"
 
@@ -17,15 +18,6 @@ namespace leader_follower {
 namespace vision {
 
 struct MarkerTexture;
-
-// Sensor effects applied after rendering; all off by default.
-struct SensorEffects {
-  double noise_sd = 0.0;    // grey levels, Gaussian per channel
-  double blur_sigma = 0.0;  // px, Gaussian
-  double brightness = 1.0;  // gain
-  double offset = 0.0;      // grey levels added after the gain
-  unsigned seed = 1;
-};
 
 // Draws the world through a level pinhole camera: walls by column ray casting on the
 // occupancy grid (exact for vertical walls on a flat floor), robots as Waffle-sized boxes,
@@ -39,12 +31,15 @@ class Renderer {
 
   // Renders `scene` seen from `camera_in_map` (the optical frame's pose in the map) into rgb
   // (CV_8UC3, RGB order; reallocated unless it already has the camera's size). The robot
-  // named skip_robot (the one carrying the camera) is not drawn. Throws std::invalid_argument
-  // when the camera is not level (optical y must point down).
+  // named skip_robot (the one carrying the camera) is not drawn. The camera's distortion and
+  // the sensor effects are applied (motion: the camera's own velocity, for motion blur).
+  // Throws std::invalid_argument when the camera is not level (optical y must point down).
   void render(const Scene& scene, const Eigen::Isometry3d& camera_in_map,
-              const PinholeCamera& camera, const std::string& skip_robot, cv::Mat* rgb) const;
+              const PinholeCamera& camera, const std::string& skip_robot, cv::Mat* rgb,
+              const CameraMotion& motion = CameraMotion()) const;
 
-  void setEffects(const SensorEffects& effects) { effects_ = effects; }
+  void setEffects(const SensorEffects& effects);
+  const CameraEffects& effects() const { return *effects_; }
   const Appearance& appearance() const { return appearance_; }
 
  private:
@@ -56,18 +51,19 @@ class Renderer {
   void drawPlate(const MarkerPlate& plate, const Eigen::Isometry3d& plate_in_camera,
                  const Columns& columns, cv::Mat* rgb, cv::Mat* depth) const;
   const MarkerTexture& texture(const MarkerPlate& plate) const;
-  void applyEffects(cv::Mat* rgb) const;
+  void renderPinhole(const Scene& scene, const Eigen::Isometry3d& camera_in_map,
+                     const PinholeCamera& camera, const std::string& skip_robot,
+                     cv::Mat* rgb) const;
 
   OccupancyMap map_;
   Appearance appearance_;
-  std::vector<uint8_t> solid_;  // per cell: 0 free, else 1 + index into colours_
-  std::vector<Rgb> colours_;    // wall colour per region (0 = default)
-  SensorEffects effects_;
+  std::vector<uint8_t> solid_;              // per cell: 0 free, else 1 + index into colours_
+  std::vector<Rgb> colours_;                // wall colour per region (0 = default)
+  std::unique_ptr<CameraEffects> effects_;  // mutable state: exposure gain, noise frame
   mutable std::map<std::tuple<int, int, double, double>, std::shared_ptr<MarkerTexture>> textures_;
   // Per-frame scratch kept between calls (render is not reentrant).
   mutable std::unique_ptr<Columns> columns_;
-  mutable cv::Mat depth_;
-  mutable unsigned frame_ = 0;
+  mutable cv::Mat depth_, ideal_;
 };
 
 }  // namespace vision
