@@ -16,7 +16,7 @@ rate: 30.0               # (double, default: 30.0) Hz of sim time, mean frame ra
 hfov: 1.3439             # (double, default: 1.3439) rad, horizontal field of view
 # Lens: plumb_bob [k1, k2, p1, p2, k3], applied in the render and published in camera_info D.
 distortion: [-0.08, 0.04, 0.0005, -0.0005, 0.0]  # (list, default: as here)
-blur_sigma: 0.5          # (double, default: 0.5) px, Gaussian blur of optics and demosaicing
+blur_sigma: 0.0          # (double, default: 0.0) px, Gaussian blur of optics and demosaicing
 vignetting: 0.3          # (double, default: 0.3) relative light loss at the image corners
 # Motion blur from the robot's own linear and angular velocity over the exposure.
 exposure_time: 0.02      # (double, default: 0.02) s

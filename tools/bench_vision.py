@@ -3,7 +3,9 @@
 
 Renders the small house from the follower driving a loop behind the leader, then runs the
 detector on those frames. Prints frames per second, detector milliseconds (median, P95),
-the machine and the command.
+the machine, the commit and the command. Clean frames at 640x480 and 1280x960, then 640x480
+with the R200 effects and distortion of config/camera.yaml, the follower driving at
+0.2 m/s and turning as the loop does (up to 0.6 rad/s).
 
     /usr/bin/python3 tools/bench_vision.py [--frames N] [--world config/worlds/small_house.yaml]
 
@@ -17,10 +19,12 @@ import math
 import os
 import platform
 import statistics
+import subprocess
 import sys
 import time
 
 import numpy as np
+import yaml
 
 from leader_follower import _vision
 from leader_follower.machine_info import cpu_model
@@ -37,14 +41,40 @@ def planar(x, y, yaw):
 
 
 def scenes(count, start, gap):
-    """The leader ahead of the follower on a slow S-curve through the house."""
+    """The leader ahead of the follower on a slow S-curve through the house; with each view
+    the camera's own velocity (linear, angular in its optical frame) for a follower driving
+    at 0.2 m/s and turning as the curve does over 30 frames/s."""
     mount = _vision.waffle_camera_mount()
     for i in range(count):
         a = 0.6 * math.sin(2 * math.pi * i / count)
+        turn = 0.6 * 2 * math.pi / count * math.cos(2 * math.pi * i / count) * 30.0
         fx, fy = start[0] + 0.3 * math.sin(2 * math.pi * i / count), start[1]
         follower = planar(fx, fy, a)
         leader = planar(fx + gap * math.cos(a), fy + gap * math.sin(a), a + 0.2 * math.sin(i))
-        yield [('follower', follower), ('leader', leader)], follower @ mount
+        camera_in_map = follower @ mount
+        motion = _vision.camera_motion(camera_in_map, follower[:3, 3],
+                                       np.array([0.2 * math.cos(a), 0.2 * math.sin(a), 0.0]),
+                                       np.array([0.0, 0.0, turn]))
+        yield [('follower', follower), ('leader', leader)], camera_in_map, motion
+
+
+def r200(renderer, camera):
+    """The effects and distortion of config/camera.yaml on renderer and camera."""
+    with open(os.path.join(ROOT, 'config', 'camera.yaml')) as f:
+        c = yaml.safe_load(f)
+    camera.distortion = c['distortion']
+    keys = ['read_noise_sd', 'shot_noise_gain', 'blur_sigma', 'exposure_time', 'vignetting',
+            'brightness', 'auto_exposure', 'exposure_target', 'exposure_speed',
+            'exposure_min_gain', 'exposure_max_gain']
+    renderer.set_effects(offset=c['brightness_offset'], **{k: c[k] for k in keys})
+
+
+def commit():
+    try:
+        return subprocess.run(['git', '-C', ROOT, 'rev-parse', '--short', 'HEAD'],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return 'unknown'
 
 
 def percentile(values, q):
@@ -52,17 +82,26 @@ def percentile(values, q):
     return ordered[min(len(ordered) - 1, int(round(q / 100.0 * (len(ordered) - 1))))]
 
 
-def bench_render(renderer, plates, size, frames, start, gap):
+def bench_render(renderer, plates, size, frames, start, gap, effects=False):
     """Frames per second of render() (its result discarded, as a publisher would hand it on),
     and up to 300 of the frames kept for the detector."""
     camera = _vision.PinholeCamera.from_hfov(size[0], size[1], 1.3439)
+    if effects:
+        r200(renderer, camera)
     poses = list(scenes(frames, start, gap))
+
+    def render(robots, pose, motion):
+        linear, angular = motion if effects else (np.zeros(3), np.zeros(3))
+        return renderer.render(robots, plates, pose, camera, 'follower', linear=np.asarray(linear),
+                               angular=np.asarray(angular))
+
+    render(*poses[0])  # the distortion maps are made once, on the first frame
     began, cpu_began = time.perf_counter(), time.thread_time()
-    for robots, camera_in_map in poses:
-        renderer.render(robots, plates, camera_in_map, camera, 'follower')
+    for robots, camera_in_map, motion in poses:
+        render(robots, camera_in_map, motion)
     elapsed, cpu = time.perf_counter() - began, time.thread_time() - cpu_began
     keep = poses[::max(1, len(poses) // 300)]
-    images = [renderer.render(robots, plates, pose, camera, 'follower') for robots, pose in keep]
+    images = [render(*view) for view in keep]
     return frames / elapsed, frames / cpu, images, camera
 
 
@@ -133,19 +172,22 @@ def main():
               _vision.MarkerPlate('leader', _vision.upright_plate_offset(-0.05, 0, 0.30,
                                                                          math.pi))]
     print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
-    print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s' % (
-        platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
-        platform.python_version()))
-    for size in ((640, 480), (1280, 960)):
+    print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s; '
+          'commit %s' % (platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
+                         platform.python_version(), commit()))
+    for size, effects in (((640, 480), False), ((1280, 960), False), ((640, 480), True)):
+        if effects:
+            renderer = _vision.Renderer.from_world_file(args.world)
         fps, cpu_fps, images, camera = bench_render(renderer, plates, size, args.frames,
-                                                    args.start, args.gap)
-        print('render %dx%d: %.0f frames/s of CPU time (%.0f frames/s wall), %d frames' % (
-            size[0], size[1], cpu_fps, fps, args.frames))
+                                                    args.start, args.gap, effects)
+        what = '%dx%d%s' % (size[0], size[1], ', R200 effects' if effects else '')
+        print('render %s: %.0f frames/s of CPU time (%.0f frames/s wall), %d frames' % (
+            what, cpu_fps, fps, args.frames))
         for track in (True, False):
             median, p95, cpu_median, cpu_p95, seen = bench_detect(images, camera, track)
-            print('  detect %dx%d, %s: CPU median %.2f ms, P95 %.2f ms (wall %.2f / %.2f ms); '
+            print('  detect %s, %s: CPU median %.2f ms, P95 %.2f ms (wall %.2f / %.2f ms); '
                   'marker found in %d/%d' % (
-                      size[0], size[1], 'region tracking' if track else 'full frame',
+                      what, 'region tracking' if track else 'full frame',
                       cpu_median, cpu_p95, median, p95, seen, len(images)))
 
 

@@ -123,68 +123,46 @@ PinholeCamera CameraEffects::idealCamera(const PinholeCamera& camera) {
   return ideal_;
 }
 
-// Image motion of each pixel over the exposure (px): the interaction matrix of a static point
-// at the pixel's depth, times the camera's displacement and rotation over the exposure.
-void CameraEffects::flow(const cv::Mat& depth, const PinholeCamera& cam, const CameraMotion& motion,
-                         double* max_du, double* max_dv) {
+// Horizontal image motion of each pixel over the exposure (px): the interaction matrix of a
+// static point at the pixel's depth, times the camera's displacement and rotation.
+double CameraEffects::flow(const cv::Mat& depth, const PinholeCamera& cam,
+                           const CameraMotion& motion) {
   const double t = effects_.exposure_time;
   const Eigen::Vector3f v = (motion.linear * t).cast<float>(),
                         w = (motion.angular * t).cast<float>();
   flow_u_.create(depth.size(), CV_32F);
-  flow_v_.create(depth.size(), CV_32F);
-  const float fx = static_cast<float>(cam.fx), fy = static_cast<float>(cam.fy);
-  const bool translating = v.squaredNorm() > 0;
-  float mu = 0, mv = 0;
+  const float fx = static_cast<float>(cam.fx);
+  const bool translating = v.x() != 0 || v.z() != 0;
+  float most = 0;
   for (int row = 0; row < depth.rows; ++row) {
     const float* z = depth.ptr<float>(row);
     float* du = flow_u_.ptr<float>(row);
-    float* dv = flow_v_.ptr<float>(row);
     const float y = static_cast<float>((row - cam.cy) / cam.fy);
     for (int col = 0; col < depth.cols; ++col) {
       const float x = static_cast<float>((col - cam.cx) / cam.fx);
       float dx = x * y * w.x() - (1 + x * x) * w.y() + y * w.z();
-      float dy = (1 + y * y) * w.x() - x * y * w.y() - x * w.z();
-      if (translating && z[col] > 0 && z[col] < 1e30f) {
-        const float inv = 1.0f / z[col];
-        dx += (-v.x() + x * v.z()) * inv;
-        dy += (-v.y() + y * v.z()) * inv;
-      }
+      if (translating && z[col] < 1e30f) dx += (-v.x() + x * v.z()) / z[col];
       du[col] = std::abs(fx * dx);
-      dv[col] = std::abs(fy * dy);
-      mu = std::max(mu, du[col]);
-      mv = std::max(mv, dv[col]);
+      most = std::max(most, du[col]);
     }
   }
-  *max_du = mu;
-  *max_dv = mv;
+  return most;
 }
 
-namespace {
-
-// Box average over [i - h, i + h] of a piecewise-constant signal with prefix sums s (s[0] = 0,
-// s[k + 1] = s[k] + value[k]); pixel k covers [k - 0.5, k + 0.5]; clamped to the ends.
-inline float integral(const float* s, const uint8_t* value, int n, float x, int stride) {
-  x += 0.5f;
-  if (x <= 0) return x * value[0];
-  if (x >= n) return s[n * stride] + (x - n) * value[(n - 1) * stride];
-  const int k = static_cast<int>(x);
-  return s[k * stride] + (x - k) * value[k * stride];
-}
-
-}  // namespace
-
-// Motion blur as the average of the image over the pixel's motion during the exposure, a box
-// along the rows of the horizontal motion's length, then one along the columns of the
-// vertical motion's (a rectangle rather than a slanted segment: exact for motion along a
-// row or a column, a little blurrier across). O(1) per pixel at any length.
+// Motion blur as the average of the image over the pixel's horizontal motion during the
+// exposure: a box along the row, of that length, O(1) per pixel at any length. The vertical
+// motion is left out: zero on the centre row and column, and for the robot's own turn at
+// most x y / (1 + x^2) of the horizontal one (0.3 in the image corners).
 void CameraEffects::motionBlur(const cv::Mat& ideal, const cv::Mat& depth, const PinholeCamera& cam,
                                const CameraMotion& motion, cv::Mat* out) {
-  double max_du = 0, max_dv = 0;
-  flow(depth, cam, motion, &max_du, &max_dv);
-  ideal.copyTo(*out);
   constexpr float kMin = 0.25f;
+  if (flow(depth, cam, motion) < kMin) {
+    ideal.copyTo(*out);
+    return;
+  }
+  ideal.copyTo(*out);
   const int w = ideal.cols, h = ideal.rows;
-  if (max_du >= kMin) {
+  {
     prefix_.resize(3 * static_cast<size_t>(w + 1));
     for (int row = 0; row < h; ++row) {
       const uint8_t* in = ideal.ptr<uint8_t>(row);
@@ -195,38 +173,24 @@ void CameraEffects::motionBlur(const cv::Mat& ideal, const cv::Mat& depth, const
         for (int c = 0; c < 3; ++c) prefix_[3 * (k + 1) + c] = prefix_[3 * k + c] + in[3 * k + c];
       for (int col = 0; col < w; ++col) {
         if (du[col] < kMin) continue;
+        // Pixel k covers [k - 0.5, k + 0.5]: the integral up to x is prefix[k] + (x - k) in[k]
+        // with k = floor(x + 0.5), clamped to the row.
         const float half = 0.5f * du[col], inv = 1.0f / du[col];
+        const float xa = std::clamp(col - half + 0.5f, 0.0f, w - 1e-3f);
+        const float xb = std::clamp(col + half + 0.5f, 0.0f, w - 1e-3f);
+        const int ka = static_cast<int>(xa), kb = static_cast<int>(xb);
+        const float fa = xa - ka, fb = xb - kb;
+        const float* sa = prefix_.data() + 3 * ka;
+        const float* sb = prefix_.data() + 3 * kb;
+        const uint8_t* va = in + 3 * ka;
+        const uint8_t* vb = in + 3 * kb;
+        // Beyond the row's ends the edge pixels continue: add them for the part cut off.
+        const float before = std::max(0.0f, half - col - 0.5f) * inv;
+        const float after = std::max(0.0f, col + half + 0.5f - w) * inv;
         for (int c = 0; c < 3; ++c) {
-          const float a = integral(prefix_.data() + c, in + c, w, col - half, 3);
-          const float b = integral(prefix_.data() + c, in + c, w, col + half, 3);
-          o[3 * col + c] = static_cast<uint8_t>(std::clamp((b - a) * inv + 0.5f, 0.0f, 255.0f));
-        }
-      }
-    }
-  }
-  if (max_dv >= 2 * kMin) {  // less than half a pixel up or down is not worth a pass
-    out->copyTo(rows_);
-    const size_t row_len = 3 * static_cast<size_t>(w);
-    prefix_.assign(row_len * (h + 1), 0.0f);
-    for (int row = 0; row < h; ++row) {
-      const uint8_t* in = rows_.ptr<uint8_t>(row);
-      const float* above = prefix_.data() + row_len * row;
-      float* next = prefix_.data() + row_len * (row + 1);
-      for (size_t k = 0; k < row_len; ++k) next[k] = above[k] + in[k];
-    }
-    const int stride = static_cast<int>(row_len);
-    for (int row = 0; row < h; ++row) {
-      uint8_t* o = out->ptr<uint8_t>(row);
-      const float* dv = flow_v_.ptr<float>(row);
-      for (int col = 0; col < w; ++col) {
-        if (dv[col] < kMin) continue;
-        const float half = 0.5f * dv[col], inv = 1.0f / dv[col];
-        for (int c = 0; c < 3; ++c) {
-          const size_t offset = 3 * static_cast<size_t>(col) + c;
-          const uint8_t* column = rows_.ptr<uint8_t>(0) + offset;
-          const float a = integral(prefix_.data() + offset, column, h, row - half, stride);
-          const float b = integral(prefix_.data() + offset, column, h, row + half, stride);
-          o[3 * col + c] = static_cast<uint8_t>(std::clamp((b - a) * inv + 0.5f, 0.0f, 255.0f));
+          const float sum = (sb[c] + fb * vb[c]) - (sa[c] + fa * va[c]);
+          const float value = sum * inv + before * in[c] + after * in[3 * (w - 1) + c];
+          o[3 * col + c] = static_cast<uint8_t>(std::min(value + 0.5f, 255.0f));
         }
       }
     }

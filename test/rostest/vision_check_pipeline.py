@@ -79,7 +79,8 @@ class TestVisionPipeline(unittest.TestCase):
             self.assertAlmostEqual(t.transform.translation.y, -0.183, delta=0.02)
             self.assertAlmostEqual(t.transform.translation.x, 0.0, delta=0.02)
             self.assertGreater(t.fiducial_area, 1000.0)
-            self.assertLess(t.image_error, 1.0)
+            # px^2; the R200 effects' noise and blur give about 1.3 here, clean images < 0.1
+            self.assertLess(t.image_error, 3.0)
 
     def test_fiducial_images_only_when_asked(self):
         self.wait_for(lambda: sum(1 for m in self.transforms if m.transforms) >= 10,

@@ -101,7 +101,7 @@ CameraParameters readCameraParameters(const ros::NodeHandle& pnh) {
   SensorEffects e;
   e.read_noise_sd = r.number("read_noise_sd", 2.0, 0.0, 100.0);
   e.shot_noise_gain = r.number("shot_noise_gain", 0.06, 0.0, 10.0);
-  e.blur_sigma = r.number("blur_sigma", 0.5, 0.0, 20.0);
+  e.blur_sigma = r.number("blur_sigma", 0.0, 0.0, 20.0);
   e.exposure_time = r.number("exposure_time", 0.02, 0.0, 0.2);
   e.vignetting = r.number("vignetting", 0.3, 0.0, 0.95);
   e.brightness = r.number("brightness", 1.0, 0.0, 10.0);

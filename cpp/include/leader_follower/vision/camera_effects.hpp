@@ -65,8 +65,7 @@ class CameraEffects {
 
  private:
   void prepare(const PinholeCamera& camera);
-  void flow(const cv::Mat& depth, const PinholeCamera& ideal_camera, const CameraMotion& motion,
-            double* max_du, double* max_dv);
+  double flow(const cv::Mat& depth, const PinholeCamera& ideal_camera, const CameraMotion& motion);
   void motionBlur(const cv::Mat& ideal, const cv::Mat& depth, const PinholeCamera& ideal_camera,
                   const CameraMotion& motion, cv::Mat* out);
   void expose(cv::Mat* image);
@@ -77,7 +76,7 @@ class CameraEffects {
   cv::Mat map1_, map2_;             // output pixel -> ideal pixel (cv::remap, fixed point)
   std::vector<uint16_t> vignette_;  // per output pixel, gain * 2^15
   std::vector<float> normal_;       // N(0, 1) samples, seeded
-  cv::Mat blurred_, rows_, flow_u_, flow_v_;  // scratch, kept between frames
+  cv::Mat blurred_, flow_u_;        // scratch, kept between frames
   std::vector<float> prefix_, row_gain_;
   double gain_ = 1.0;
   uint64_t frame_ = 0;
