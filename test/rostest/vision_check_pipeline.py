@@ -3,11 +3,13 @@
 upstream (fiducial_msgs): images and camera_info arrive on sim time at the configured rate,
 detections arrive with the image's stamp and frame, and their pose matches the stand-in's."""
 import math
+import os
 import threading
 import time
 import unittest
 
 import rospy
+import yaml
 import rostest
 from fiducial_msgs.msg import FiducialArray, FiducialTransformArray
 from sensor_msgs.msg import CameraInfo, Image
@@ -56,9 +58,14 @@ class TestVisionPipeline(unittest.TestCase):
         self.assertAlmostEqual(info.K[4], fx, places=6)
         self.assertEqual((info.width, info.height), (640, 480))
         self.assertEqual(list(info.P[:3]), list(info.K[:3]))
+        self.assertEqual(info.distortion_model, 'plumb_bob')
+        with open(os.path.join(os.path.dirname(__file__), '..', '..', 'config',
+                               'camera.yaml')) as f:
+            self.assertEqual(list(info.D), yaml.safe_load(f)['distortion'])
+        # The camera's own clock: 1/30 s with 2 ms jitter; a dropped frame (1 %) doubles one.
         periods = [b - a for a, b in zip(stamps, stamps[1:])]
-        self.assertAlmostEqual(sum(periods) / len(periods), 1.0 / 30.0, delta=0.004)
-        self.assertTrue(all(0.02 <= p <= 0.05 for p in periods), periods)
+        self.assertAlmostEqual(sum(periods) / len(periods), 1.0 / 30.0, delta=0.006)
+        self.assertTrue(all(0.02 <= p <= 0.105 for p in periods), periods)
 
     def test_detections_carry_the_image_stamp_and_pose(self):
         self.wait_for(lambda: sum(1 for m in self.transforms if m.transforms) >= 20,
