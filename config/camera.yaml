@@ -32,7 +32,7 @@ exposure_max_gain: 4.0   # (double, default: 4.0) highest auto exposure gain
 read_noise_sd: 2.0       # (double, default: 2.0) grey levels
 shot_noise_gain: 0.06    # (double, default: 0.06) grey levels per electron
 # Delivery: images stamped at capture, published after the latency.
-latency: 0.045           # (double, default: 0.045) s, mean capture-to-publish delay
-latency_sd: 0.005        # (double, default: 0.005) s, its standard deviation
+latency: 0.03            # (double, default: 0.03) s, mean capture-to-publish delay
+latency_sd: 0.003        # (double, default: 0.003) s, its standard deviation
 jitter_sd: 0.002         # (double, default: 0.002) s, standard deviation of frame intervals
 drop_rate: 0.01          # (double, default: 0.01) fraction of frames lost

@@ -117,8 +117,8 @@ CameraParameters readCameraParameters(const ros::NodeHandle& pnh) {
   FrameTiming t = p.timing;
   t.jitter_sd = r.number("jitter_sd", 0.002, 0.0, 1.0);
   t.drop_rate = r.number("drop_rate", 0.01, 0.0, 0.9);
-  t.latency = r.number("latency", 0.045, 0.0, 5.0);
-  t.latency_sd = r.number("latency_sd", 0.005, 0.0, 1.0);
+  t.latency = r.number("latency", 0.03, 0.0, 5.0);
+  t.latency_sd = r.number("latency_sd", 0.003, 0.0, 1.0);
   t.seed = static_cast<unsigned>(2 * seed + 2);
   if (p.effects_on) {
     p.camera.distortion = distortion;
