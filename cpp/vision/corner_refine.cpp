@@ -85,7 +85,10 @@ void refineCornersByEdges(const cv::Mat& grey, int modules, const PinholeCamera*
           edgePoints(grey, (*corners)[i], (*corners)[(i + 1) % 4], modules);
       if (undistort && !points.empty()) {
         std::vector<cv::Point2d> normalised;
-        cv::undistortPoints(points, normalised, k, d);
+        // OpenCV's default 5 iterations leave tenths of a pixel at k1 = -0.28 near the edges.
+        cv::undistortPoints(
+            points, normalised, k, d, cv::noArray(), cv::noArray(),
+            cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 1e-10));
         points.swap(normalised);
       }
       if (!fitLine(points, &lines[i])) return;
