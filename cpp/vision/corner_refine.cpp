@@ -76,7 +76,7 @@ void refineCornersByEdges(const cv::Mat& grey, int modules, const PinholeCamera*
   cv::Mat d;
   if (undistort) {
     k = cv::Matx33d(camera->fx, 0, camera->cx, 0, camera->fy, camera->cy, 0, 0, 1);
-    d = cv::Mat(std::vector<double>(camera->distortion.begin(), camera->distortion.end()));
+    d = cv::Mat(std::vector<double>(camera->distortion.begin(), camera->distortion.end()), true);
   }
   for (int iteration = 0; iteration < kIterations; ++iteration) {
     cv::Vec3d lines[4];
@@ -85,7 +85,10 @@ void refineCornersByEdges(const cv::Mat& grey, int modules, const PinholeCamera*
           edgePoints(grey, (*corners)[i], (*corners)[(i + 1) % 4], modules);
       if (undistort && !points.empty()) {
         std::vector<cv::Point2d> normalised;
-        cv::undistortPoints(points, normalised, k, d);
+        // OpenCV's default 5 iterations leave tenths of a pixel at k1 = -0.28 near the edges.
+        cv::undistortPoints(
+            points, normalised, k, d, cv::noArray(), cv::noArray(),
+            cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 1e-10));
         points.swap(normalised);
       }
       if (!fitLine(points, &lines[i])) return;

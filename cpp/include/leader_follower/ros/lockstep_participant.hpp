@@ -49,6 +49,9 @@ class LockstepParticipant {
     pub_.publish(msg);
   }
 
+  // A simulator in lockstep listens: what this node publishes is waited for.
+  bool active() const { return joined_ && pub_.getNumSubscribers() > 0; }
+
   // One message went out on `topic` (a command the world must take in before it steps on);
   // the next acknowledgement says so.
   void sent(const std::string& topic) {
