@@ -32,6 +32,11 @@ set(PYBIND11_PYTHON_VERSION ${PYTHON_VERSION})
 # switches pybind11 to its FindPython mode: complete that search with Debian's interpreter.
 set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE})
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+# catkin 0.8.10 on Debian 13 finds the interpreter with FindPython (Python_FOUND), which
+# pybind11 then prefers: that search needs the Development component too.
+if(Python_FOUND)
+  find_package(Python REQUIRED COMPONENTS Interpreter Development)
+endif()
 find_package(pybind11 CONFIG REQUIRED)
 
 catkin_python_setup()

@@ -26,7 +26,10 @@ if [[ ! -f .catkin_tools/profiles/default/config.yaml ]] || [[ ! -f .catkin_tool
   catkin init >/dev/null
   launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  catkin config --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
+  # PYTHON_EXECUTABLE for catkin's FindPythonInterp (Debian 12), Python_EXECUTABLE for its
+  # FindPython (Debian 13).
+  catkin config --cmake-args -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+    -DPython_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release \
     "${launcher[@]}" ${LF_CMAKE_ARGS:-} >/dev/null
   touch .catkin_tools/.lf_configured
 fi

@@ -139,7 +139,8 @@ PYBIND11_MODULE(_nav, m) {
       .def("cost_at", &nav::Costmap::costAt)
       .def("footprint_collides",
            [](const nav::Costmap& c, double x, double y, double theta) {
-             return c.footprintCollides({x, y, theta});
+             const lf::Pose2D pose{x, y, theta};
+             return c.footprintCollides(pose);
            })
       .def("update_laser",
            [](nav::Costmap& c, std::pair<double, double> origin,

@@ -32,12 +32,12 @@ class Reader {
     *value = v;
   }
   void positive(const std::string& key, double* value) {
-    number(
-        key, value, [](double v) { return v > 0.0; }, "must be > 0");
+    const auto rule = [](double v) { return v > 0.0; };
+    number(key, value, rule, "must be > 0");
   }
   void nonNegative(const std::string& key, double* value) {
-    number(
-        key, value, [](double v) { return v >= 0.0; }, "must be >= 0");
+    const auto rule = [](double v) { return v >= 0.0; };
+    number(key, value, rule, "must be >= 0");
   }
   void integer(const std::string& key, int* value, int min) {
     known_[key] = true;

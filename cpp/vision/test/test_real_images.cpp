@@ -87,7 +87,10 @@ cv::Mat photograph(const std::vector<Printed>& markers, const PinholeCamera& cam
 std::vector<std::vector<cv::Point2f>> openCvCorners(const cv::Mat& grey, std::vector<int>* ids) {
   std::vector<std::vector<cv::Point2f>> corners;
 #if CV_VERSION_MAJOR > 4 || (CV_VERSION_MAJOR == 4 && CV_VERSION_MINOR >= 7)
-  cv::aruco::ArucoDetector(cv::aruco::getPredefinedDictionary(0))
+  cv::aruco::DetectorParameters params;
+  params.cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  params.cornerRefinementWinSize = 3;
+  cv::aruco::ArucoDetector(cv::aruco::getPredefinedDictionary(0), params)
       .detectMarkers(grey, corners, *ids);
 #else
   auto params = cv::aruco::DetectorParameters::create();

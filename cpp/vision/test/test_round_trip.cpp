@@ -80,8 +80,9 @@ void expectNoFlip(double range, double lateral, int max_turn_deg) {
     const double error =
         markerYaw(d.rotation.toRotationMatrix()) - markerYaw(view.marker_in_camera.linear());
     EXPECT_LE(std::abs(error), 4.0 * kDeg) << "turn " << step << " deg at " << range << " m";
-    if (frames > 0)
+    if (frames > 0) {
       EXPECT_LE(std::abs(error - previous_error), 3.0 * kDeg) << "jump at turn " << step;
+    }
     previous_error = error;
     ++frames;
   }
