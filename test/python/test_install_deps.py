@@ -18,12 +18,16 @@ def _executable(path, text):
 
 @pytest.fixture
 def fresh_machine(tmp_path):
-    """PATH with a dpkg-query that knows no package and an apt-get that logs its calls."""
+    """PATH with a dpkg-query that knows no package, an apt-get that logs its calls and a
+    sudo that runs its command as it is."""
     bin_dir = tmp_path / 'bin'
     bin_dir.mkdir()
     calls = tmp_path / 'apt-get.calls'
     _executable(bin_dir / 'dpkg-query', '#!/bin/sh\nexit 1\n')
     _executable(bin_dir / 'apt-get', f'#!/bin/sh\necho "$@" >> {calls}\n')
+    # As a user with sudo the script calls 'sudo apt-get', and sudo's own PATH would reach
+    # the real apt-get: this sudo keeps PATH.
+    _executable(bin_dir / 'sudo', '#!/bin/sh\nexec "$@"\n')
     env = {**os.environ, 'PATH': f'{bin_dir}:{os.environ["PATH"]}', 'TMPDIR': str(tmp_path)}
     return env, calls
 
