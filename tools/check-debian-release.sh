@@ -2,7 +2,8 @@
 # Runs `make test` (or another target) as a new user would on a fresh Debian release: a
 # minimal root made by debootstrap, with git, make and sudo only, a user with sudo, and a
 # clone of this repository's HEAD. Not part of `make test`: it downloads the whole package
-# set and builds from cold (~15-30 min). Needs root and debootstrap.
+# set (~780 packages) and builds from cold: about 1 h on a busy 2-core machine. Needs root
+# and debootstrap.
 #   sudo bash tools/check-debian-release.sh trixie /var/tmp/lf-trixie [make target]
 # LF_DEBIAN_MIRROR names the mirror (debootstrap's default otherwise); LF_DEMO_PORT is passed
 # on. The root is kept for a rerun (delete it to start afresh); the servers the tests start
