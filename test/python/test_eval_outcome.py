@@ -40,6 +40,7 @@ def test_a_node_down_longer_than_the_grace_has_died():
     assert watch.update(0.0, '/a', UP, 'http://h:1/') is None
     assert watch.update(1.0, '/a', DOWN, 'http://h:1/') is None
     assert watch.update(2.5, '/a', DOWN, 'http://h:1/') is None
+    assert watch.down() == ['/a']
     assert watch.update(3.5, '/a', DOWN, None) == 'node /a died (down for more than 2 s)'
 
 
@@ -48,6 +49,7 @@ def test_a_respawned_node_is_a_restart_not_a_death():
     watch.update(0.0, '/a', UP, 'http://h:1/')
     watch.update(1.0, '/a', DOWN, 'http://h:1/')
     assert watch.update(2.0, '/a', UP, 'http://h:2/') is None
+    assert watch.down() == []
     assert watch.update(2.5, '/a', UP, 'http://h:3/') is None  # respawned between probes
     assert watch.update(9.0, '/a', DOWN, None) is None  # a new grace after it came back
     assert watch.restarts() == {'/a': 2}

@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """rostest node: the run ends with the expected outcome and names its reason. Optionally
 kills a node with SIGKILL first (a crash, not a clean shutdown), once the sim time is
-~kill_at or later and the node is up."""
+~kill_at or later, the node is up and the evaluator has had time to see it up."""
 import json
 import os
 import signal
+import time
 import unittest
 import xmlrpc.client
 
@@ -13,6 +14,8 @@ import rosnode
 import rospy
 import rostest
 from std_msgs.msg import String
+
+WATCH_SETTLE = 5.0  # s of wall time the evaluator runs before the kill (it probes each 1 s)
 
 
 def kill_node(master, name):
@@ -29,10 +32,15 @@ class TestOutcome(unittest.TestCase):
         victim, kill_at = rospy.get_param('~kill_node', ''), rospy.get_param('~kill_at', 0.0)
         if victim:
             master = rosgraph.Master('/outcome_check')
+            evaluator_seen = None  # wall time: its node watch must have seen the victim up
             while not rospy.is_shutdown():
-                if rospy.get_time() >= kill_at and victim in rosnode.get_node_names():
+                nodes = rosnode.get_node_names()
+                if evaluator_seen is None and '/evaluator' in nodes:
+                    evaluator_seen = time.monotonic()
+                if (rospy.get_time() >= kill_at and victim in nodes and evaluator_seen
+                        is not None and time.monotonic() - evaluator_seen > WATCH_SETTLE):
                     break
-                rospy.sleep(0.1)
+                time.sleep(0.1)
             kill_node(master, victim)
         summary = rospy.wait_for_message('/evaluation/summary', String,
                                          timeout=rospy.get_param('~timeout', 300.0))

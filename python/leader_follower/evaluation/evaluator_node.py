@@ -139,6 +139,12 @@ class EvaluatorNode:
             outcome = self.end.check(now, self.log.mission_ended(), self.log.current_mode())
         if self.config.publish_markers:
             self._publish_markers(now)
+        if outcome == end_condition.MISSION_OVER and self.nodes.down():
+            # A node is down within its grace: judge once it is back, or name its death.
+            rospy.logwarn_throttle(5.0, 'evaluator: the mission is over; waiting to judge it '
+                                   'until %s is back up or counted dead'
+                                   % ', '.join(self.nodes.down()))
+            return
         if outcome is not None:
             self.finish(outcome, now)
 

@@ -47,12 +47,18 @@ class NodeWatch:
                 return f'node {name} never started (not up within {self.startup_timeout:g} s)'
             return None
         if may_exit:
+            node.down_since = None
             return None
         if node.down_since is None:
             node.down_since = now
         if now - node.down_since > self.respawn_grace:
             return f'node {name} died (down for more than {self.respawn_grace:g} s)'
         return None
+
+    def down(self):
+        """Names of the nodes that are down now, within their grace (not yet dead, maybe
+        coming back)."""
+        return [name for name, node in self._nodes.items() if node.down_since is not None]
 
     def restarts(self):
         """{name: restarts} of the nodes that were restarted."""
