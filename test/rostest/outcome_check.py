@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest node: the run ends with the expected outcome and names its reason. Optionally
 kills a node with SIGKILL first (a crash, not a clean shutdown), once the sim time is
-~kill_at or later, the node is up and the evaluator has had time to see it up."""
+~kill_at or later, the node is up and the evaluator has had time to see it up; or pauses
+the world (/world/pause) at ~pause_at and leaves it paused."""
 import json
 import os
 import signal
@@ -14,6 +15,7 @@ import rosnode
 import rospy
 import rostest
 from std_msgs.msg import String
+from std_srvs.srv import Trigger
 
 WATCH_SETTLE = 5.0  # s of wall time the evaluator runs before the kill (it probes each 1 s)
 
@@ -42,6 +44,14 @@ class TestOutcome(unittest.TestCase):
                     break
                 time.sleep(0.1)
             kill_node(master, victim)
+        pause_at = rospy.get_param('~pause_at', 0.0)
+        if pause_at > 0.0:
+            while not rospy.is_shutdown() and rospy.get_time() < pause_at:
+                time.sleep(0.05)
+            rospy.wait_for_service('/world/pause', timeout=30.0)
+            answer = rospy.ServiceProxy('/world/pause', Trigger)()
+            assert answer.success, answer.message
+            rospy.loginfo('outcome_check: paused the world at %.2f s', rospy.get_time())
         summary = rospy.wait_for_message('/evaluation/summary', String,
                                          timeout=rospy.get_param('~timeout', 300.0))
         cls.summary = json.loads(summary.data)
@@ -51,6 +61,9 @@ class TestOutcome(unittest.TestCase):
         reasons = [f['text'] for f in self.summary['failed_criteria']] + self.summary['errors']
         if rospy.has_param('~reason'):
             self.assertIn(rospy.get_param('~reason'), reasons)
+        elif rospy.has_param('~reason_prefix'):
+            prefix = rospy.get_param('~reason_prefix')
+            self.assertTrue(any(r.startswith(prefix) for r in reasons), reasons)
         else:
             self.assertEqual(reasons, [])
 
