@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <chrono>
@@ -35,6 +36,8 @@ void expectCollisionFree(const Costmap& costmap, const Path& path) {
 }
 
 TEST_F(SmallHouse, HundredRandomReachablePairsAllGetACollisionFreePath) {
+  // OMPL samples at random; a fixed seed makes the roadmap, and so this test, repeatable.
+  ompl::RNG::setSeed(1);
   OmplPlanner planner(*costmap_, {});
   GridPlanner grid(*costmap_, planner.clearance());
   const std::vector<int> labels = grid.componentLabels();
