@@ -66,7 +66,7 @@ def test_a_run_whose_worker_is_killed_is_retried_on_another(cluster, tmp_path):
     out = tmp_path / 'killed'
     process = _run_trials(local.scheduler_address, out, '--runs', '1', '--timeout', '90',
                           '--base-port', '12171', '--launch', 'eval_trial_standin.launch',
-                          'real_time_factor:=3')
+                          'real_time_factor:=3', 'contacts:=false')
     try:
         log = out / 'run_0' / 'launch.log'
         _wait_for(log.exists, 60, 'launch of run 0')
@@ -97,7 +97,8 @@ def test_ctrl_c_stops_the_runs_left_and_writes_the_table_of_those_ended(cluster,
     local, _ = cluster
     out = tmp_path / 'interrupted'
     process = _run_trials(local.scheduler_address, out, '--runs', '3', '--timeout', '90',
-                          '--base-port', '12181', '--launch', 'eval_trial_standin.launch')
+                          '--base-port', '12181', '--launch', 'eval_trial_standin.launch',
+                          'contacts:=false')
     try:
         last = out / 'run_2' / 'launch.log'
         _wait_for(last.exists, 120, 'launch of run 2')

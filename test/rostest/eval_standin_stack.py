@@ -16,7 +16,7 @@ def main():
     rospy.init_node('standin_stack')
     rate = rospy.get_param('~real_time_factor', 10.0)
     end = rospy.get_param('~end_time', synthetic.END_TIME)
-    stream = synthetic.events(end=end)
+    stream = synthetic.events(end=end, contacts=rospy.get_param('~contacts', True))
     clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
     types = {}
     for event in stream:

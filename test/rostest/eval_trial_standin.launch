@@ -5,9 +5,12 @@
   <arg name="output_dir" default="."/>
   <arg name="time_limit" default="900"/>
   <arg name="real_time_factor" default="10.0"/>
+  <!-- false: without the scripted wall collision, so that the run succeeds -->
+  <arg name="contacts" default="true"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="leader_follower" type="eval_standin_stack.py" name="standin_stack">
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="contacts" value="$(arg contacts)"/>
   </node>
   <node pkg="leader_follower" type="evaluator" name="evaluator" output="screen"
         required="true">

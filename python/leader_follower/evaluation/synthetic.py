@@ -56,14 +56,16 @@ def _mode_events():
     yield STOP_TIME, 'mode', ('stopped', 'mission ended')
 
 
-def events(pose_rate=50.0, camera_rate=CAMERA_RATE, end=END_TIME):
+def events(pose_rate=50.0, camera_rate=CAMERA_RATE, end=END_TIME, contacts=True):
     """Time-sorted (t, kind, payload) tuples; kinds: pose, camera, mission, mode, contact.
 
     pose: (robot, x, y, yaw); camera: detected (bool); mission: (room, index, count,
     ended, goal x, goal y); mode: (mode, reason); contact: (body_a, body_b, x, y).
+    contacts: False leaves the scripted wall collision out (a run that then succeeds).
     """
     out = list(_mission_events()) + list(_mode_events())
-    out += [(t, 'contact', ('follower', 'wall', 2.0, 0.2)) for t in CONTACT_TIMES]
+    if contacts:
+        out += [(t, 'contact', ('follower', 'wall', 2.0, 0.2)) for t in CONTACT_TIMES]
     for i in range(int(end * pose_rate) + 1):
         t = i / pose_rate
         out.append((t, 'pose', ('leader',) + leader_pose(t)))
