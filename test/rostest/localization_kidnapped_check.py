@@ -79,9 +79,17 @@ class KidnappedRobotTest(unittest.TestCase):
         position, yaw = self.error()
         return position < POSITION_TOLERANCE and yaw < YAW_TOLERANCE
 
+    def nomotion_accepted(self):
+        """request_nomotion_update answers an error until amcl has its map."""
+        try:
+            self.nomotion()
+            return True
+        except rospy.ServiceException:
+            return False
+
     def test_kidnapped_robot_is_found_again(self):
         wait_for(lambda: self.truth is not None, 'ground truth')
-        self.nomotion()
+        wait_for(self.nomotion_accepted, 'amcl to take its map (request_nomotion_update)')
         wait_for(lambda: self.amcl_pose is not None, 'amcl_pose')
         wait_for(self.located, 'the first estimate at the start pose')
 

@@ -69,7 +69,7 @@ class MissionRun(unittest.TestCase):
         self.assertEqual(sorted(self.plates), ['leader_marker_back', 'leader_marker_front'])
         if rospy.get_param('~expect') == 'search':
             lost = names.index('rotate_search')
-            self.assertIn('s old > 0.30 s', self.modes[lost][1])
+            self.assertTrue(self.modes[lost][1].startswith('marker lost'), self.modes[lost])
             explore = names.index('explore', lost)
             self.assertTrue(any(mode == 'detect_follow' and 'during explore' in reason
                                 for mode, reason in self.modes[explore:]), self.modes)

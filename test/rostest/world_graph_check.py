@@ -87,8 +87,9 @@ class WorldGraphTest(unittest.TestCase):
         self.assertAlmostEqual(scan.range_min, 0.12, places=5)
         self.assertAlmostEqual(scan.range_max, 3.5, places=5)
         self.assertTrue(any(scan.range_min <= r <= scan.range_max for r in scan.ranges))
-        # The leader's laser sees the follower behind it: 5 - 0.064 - (4 + 0.077) m.
-        self.assertAlmostEqual(scan.ranges[180], 0.859, delta=0.01)
+        # The leader's laser sees the follower behind it: 5 - 0.064 - (4 + 0.077) m, with the
+        # LDS-01's range noise (sd 0.01 m, on by default): four standard deviations.
+        self.assertAlmostEqual(scan.ranges[180], 0.859, delta=0.04)
         odom = rospy.wait_for_message('/follower/odom', Odometry, WALL_LIMIT)
         self.assertEqual(odom.header.frame_id, 'follower_tf/odom')
         self.assertEqual(odom.child_frame_id, 'follower_tf/base_footprint')
