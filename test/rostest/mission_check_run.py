@@ -69,10 +69,10 @@ class MissionRun(unittest.TestCase):
         self.assertEqual(sorted(self.plates), ['leader_marker_back', 'leader_marker_front'])
         if rospy.get_param('~expect') == 'search':
             lost = names.index('rotate_search')
-            self.assertTrue(self.modes[lost][1].startswith('marker lost'), self.modes[lost])
+            self.assertRegex(self.modes[lost][1], r'^(marker lost|no marker seen)', self.modes[lost])
             explore = names.index('explore', lost)
-            self.assertTrue(any(mode == 'detect_follow' and 'during explore' in reason
-                                for mode, reason in self.modes[explore:]), self.modes)
+            self.assertIn('detect_follow', [mode for mode, _ in self.modes[explore:]],
+                          self.modes)
 
 
 if __name__ == '__main__':

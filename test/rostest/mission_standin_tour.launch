@@ -20,4 +20,6 @@
   <include file="$(find leader_follower)/launch/follower.launch">
     <arg name="heading_source" value="$(arg heading_source)"/>
   </include>
+  <!-- the stand-in world has no move_base to forward cmd_vel_request: turn it directly -->
+  <param name="/follower/cmd_vel_topic" value="cmd_vel"/>
 </launch>
