@@ -69,7 +69,8 @@ class MissionRun(unittest.TestCase):
         self.assertEqual(sorted(self.plates), ['leader_marker_back', 'leader_marker_front'])
         if rospy.get_param('~expect') == 'search':
             lost = names.index('rotate_search')
-            self.assertRegex(self.modes[lost][1], r'^(marker lost|no marker seen)', self.modes[lost])
+            self.assertRegex(self.modes[lost][1], r'^(marker lost|no marker seen)',
+                             self.modes[lost])
             explore = names.index('explore', lost)
             self.assertIn('detect_follow', [mode for mode, _ in self.modes[explore:]],
                           self.modes)
