@@ -7,14 +7,8 @@
 # bench_suite.py (e.g. --own-tours, name:=value). (2) Unless LF_COMPARE=0: the small
 # house's own tour at factor max and at factor 1, side by side (tools/compare_runs.py).
 set -euo pipefail
-export PATH="/usr/bin:$PATH"
-repo="$(cd "$(dirname "$0")/.." && pwd)"
-ws="${LF_WS:-$repo/build/ws}"
-set +u
-# shellcheck disable=SC1091
-source "$ws/devel/setup.bash"
-set -u
-export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
+# shellcheck source=tools/ros_env.sh
+source "$(dirname "$0")/ros_env.sh"
 out="${LF_BENCH_OUT:-$repo/build/bench/suite-$(date -u +%Y%m%d-%H%M%S)}"
 worlds=()
 if [[ -n "${LF_WORLDS:-}" ]]; then worlds=(--worlds "$LF_WORLDS"); fi

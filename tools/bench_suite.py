@@ -124,15 +124,19 @@ def main(argv=None):
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
     load = ', '.join('%.1f' % v for v in os.getloadavg())
     header = ('%s; %s, %d cores (load %s at the end), Python %s; commit %s; camera 640 x 480 '
-              'at 30 Hz; real-time factor %s; %d random tours of %d rooms per world%s.'
+              'at 30 Hz; real-time factor %s; %d random tours of %d rooms per world%s; '
+              'mission.launch arguments: %s.'
               % (stamp, cpu_model(), os.cpu_count(), load, platform.python_version(), commit(),
                  args.real_time_factor, args.tours, args.rooms,
-                 " plus the world's own tour" if args.own_tours else ''))
+                 " plus the world's own tour" if args.own_tours else '',
+                 ' '.join(args.launch_args) or 'the defaults'))
     targets = ('Targets: every room; 0 collisions; P95 distance while the leader moves <= %.1f m '
                'in every run; tracked >= %d %% overall and >= %d %% in every run; final '
-               'distance <= %.1f m. (x): missed.'
+               'distance <= %.1f m; localization error P95 <= %.2f m and <= %.0f deg for every '
+               'robot. (x): missed.'
                % (TARGETS['p95'], 100 * TARGETS['tracked_overall'],
-                  100 * TARGETS['tracked_run'], TARGETS['final']))
+                  100 * TARGETS['tracked_run'], TARGETS['final'], TARGETS['localization_m'],
+                  TARGETS['localization_deg']))
     text = '\n\n'.join(['    ' + command, header, format_rows(per_world), targets,
                         'Runs:\n\n' + '\n'.join('    ' + line for line in lines)])
     print(text, flush=True)

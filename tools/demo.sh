@@ -4,14 +4,8 @@
 # (e.g. LF_DEMO_ARGS="real_time_factor:=10 seed:=3"); LF_DEMO_OUT sets the output folder.
 # Exits 0 only when the mission's outcome is "succeeded".
 set -uo pipefail
-export PATH="/usr/bin:$PATH"
-repo="$(cd "$(dirname "$0")/.." && pwd)"
-ws="${LF_WS:-$repo/build/ws}"
-set +u
-# shellcheck disable=SC1091
-source "$ws/devel/setup.bash"
-set -u
-export ROS_IP=127.0.0.1 ROS_HOSTNAME=127.0.0.1
+# shellcheck source=tools/ros_env.sh
+source "$(dirname "$0")/ros_env.sh"
 port="${LF_DEMO_PORT:-11511}"
 export ROS_MASTER_URI="http://127.0.0.1:$port"
 out="${LF_DEMO_OUT:-$repo/output/demo-$(date -u +%Y%m%d-%H%M%S)}"

@@ -3,8 +3,14 @@ from leader_follower.evaluation.trials_suite import BEGIN, END, format_rows, rep
     summarise
 
 
-def metrics(p95=1.1, share=0.92, final=0.9, reached=4, collisions=0, duration=100.0):
-    return {'outcome': 'succeeded', 'rooms': {'reached': reached, 'total': 4},
+def localization(position=0.05, yaw=2.0):
+    return {'samples': 100, 'position': {'p95': position}, 'yaw_deg': {'p95': yaw}}
+
+
+def metrics(p95=1.1, share=0.92, final=0.9, reached=4, collisions=0, duration=100.0,
+            loc=None):
+    loc = loc or {'leader': localization(), 'follower': localization(0.07, 2.5)}
+    return {'localization': loc, 'outcome': 'succeeded', 'rooms': {'reached': reached, 'total': 4},
             'collisions': {'total': collisions}, 'distance_leader_moving': {'p95': p95},
             'tracking': {'tracked_share': share, 'tracked_time': share * duration, 'losses': 3},
             'final_distance': final, 'real_time_factor': 3.0}
@@ -16,6 +22,7 @@ def test_all_targets_met():
     assert row['p95_max'] == 1.4 and row['tracked_min'] == 0.85
     assert abs(row['tracked_overall'] - (95 + 42.5) / 150) < 1e-9
     assert row['rooms'] == 8 and row['losses'] == 6
+    assert row['loc_m_max'] == 0.07 and row['loc_deg_max'] == 2.5
 
 
 def test_each_miss_is_flagged():
@@ -25,6 +32,12 @@ def test_each_miss_is_flagged():
     assert not summarise([(4, metrics(final=1.2))])['met']['final']
     assert not summarise([(4, metrics(reached=3))])['met']['rooms']
     assert not summarise([(4, metrics(collisions=1))])['met']['collisions']
+    assert not summarise([(4, metrics(loc={'leader': localization(0.11)}))])['met'][
+        'localization']
+    assert not summarise([(4, metrics(loc={'follower': localization(yaw=3.5)}))])['met'][
+        'localization']
+    unmeasured = {'leader': {'samples': 0, 'position': {'p95': None}, 'yaw_deg': {'p95': None}}}
+    assert not summarise([(4, metrics(loc=unmeasured))])['met']['localization']
 
 
 def test_a_run_without_metrics_fails_every_target():
