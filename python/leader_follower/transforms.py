@@ -28,7 +28,7 @@ def normalize_quaternion(q):
     values = [float(v) for v in q]
     if not all(math.isfinite(v) for v in values):
         raise ValueError('quaternion %s is not finite' % (values,))
-    norm = math.sqrt(sum(v * v for v in values))
+    norm = math.hypot(*values)  # no overflow for huge components
     if norm < 1e-9:
         raise ValueError('quaternion %s has zero length' % (values,))
     return tuple(v / norm for v in values)

@@ -38,13 +38,27 @@ def test_repeated_or_older_stamps_are_not_published_again_until_reset():
     assert frames.frames('cam', 1.0, [SEEN])[0]
 
 
-@pytest.mark.parametrize('bad, message', [
-    (Detection(0, (math.nan, 0, 1), (0, 0, 0, 1)), 'not finite'),
-    (Detection(0, (0, 0, 1), (0, 0, 0, 0)), 'zero length'),
+@pytest.mark.parametrize('bad, kind, message', [
+    (Detection(0, (math.nan, 0, 1), (0, 0, 0, 1)), 'translation',
+     'fiducial 0 ignored: translation (nan, 0.0, 1.0) is not finite'),
+    (Detection(0, (0, 0, math.inf), (0, 0, 0, 1)), 'translation', 'is not finite'),
+    (Detection(0, (0, 0, 1), (0, 0, 0, 0)), 'rotation', 'zero length'),
+    (Detection(0, (0, 0, 1), (0, 0, math.nan, 1)), 'rotation', 'is not finite'),
+    (Detection(3, (1e30, 0, 1), (0, 0, 0, 1)), 'distance',
+     'fiducial 3 ignored: translation (1e+30, 0.0, 1.0) is 1e+30 m from the camera, more than '
+     '~max_distance 20 m'),
 ])
-def test_bad_detections_are_reported_not_published(bad, message):
-    frames, problems = FiducialFrames().frames('cam', 1.0, [bad])
-    assert frames == [] and len(problems) == 1 and message in problems[0]
+def test_bad_detections_are_reported_not_published(bad, kind, message):
+    frames, problems = FiducialFrames().frames('cam', 1.0, [bad, SEEN])
+    assert len(problems) == 1 and problems[0].kind == kind and message in problems[0].text
+    assert [f.child for f in frames] == ['fiducial_marker', 'fiducial_0']
+
+
+def test_huge_quaternion_components_are_normalised_without_overflow():
+    frames, problems = FiducialFrames(per_id_frames=False).frames(
+        'cam', 1.0, [Detection(0, (0, 0, 1), (0, 0, 1e300, 1e300))])
+    assert problems == []
+    assert frames[0].rotation == pytest.approx((0, 0, math.sqrt(0.5), math.sqrt(0.5)))
 
 
 def test_teleop_without_a_terminal_exits_with_a_message_not_a_traceback():

@@ -2,6 +2,7 @@
 nodes."""
 import functools
 import sys
+import time
 import traceback
 from dataclasses import fields
 
@@ -35,6 +36,21 @@ def dataclass_params(cls, where):
     """An instance of cls with every field read from ~<field> (its default when unset)."""
     default = cls()
     return cls(**{f.name: private(f.name, getattr(default, f.name), where) for f in fields(cls)})
+
+
+class KindThrottle:
+    """Logs one line per kind of dropped input every `period` s of wall time (log lines are
+    read by people), so that each kind is named once even when several arrive together."""
+
+    def __init__(self, log, period=5.0):
+        self.log, self.period, self._last = log, period, {}
+
+    def __call__(self, kind, text):
+        now = time.monotonic()
+        if now - self._last.get(kind, -float('inf')) < self.period:
+            return
+        self._last[kind] = now
+        self.log(text)
 
 
 def guarded(callback, where):

@@ -7,7 +7,7 @@ from leader_follower.fiducial_frames import Detection, FiducialFrames
 from leader_follower.goal_geometry import face_yaw_in_map
 from leader_follower.msg import FiducialTransformArray
 from leader_follower.nodes import lockstep
-from leader_follower.nodes.common import guarded, main_exit, private
+from leader_follower.nodes.common import KindThrottle, guarded, main_exit, private
 
 
 class FiducialBroadcasterNode:
@@ -17,7 +17,12 @@ class FiducialBroadcasterNode:
             marker_id=private('marker_id', 0, where),
             child_frame=private('child_frame', 'fiducial_marker', where),
             per_id_frames=private('per_id_frames', True, where),
-            default_parent=private('camera_frame', 'follower_tf/camera_rgb_optical_frame', where))
+            default_parent=private('camera_frame', 'follower_tf/camera_rgb_optical_frame', where),
+            max_distance=private('max_distance', 20.0, where))
+        if not self.frames.max_distance > 0:
+            raise ValueError('fiducial_broadcaster: ~max_distance = %r must be > 0 (m)'
+                             % self.frames.max_distance)
+        self.warn = KindThrottle(rospy.logwarn)
         self.map_frame = private('map_frame', 'map', where)
         self.report_rate = private('report_rate', 1.0, where)
         if self.report_rate < 0:
@@ -50,9 +55,16 @@ class FiducialBroadcasterNode:
                                 (t.transform.rotation.x, t.transform.rotation.y,
                                  t.transform.rotation.z, t.transform.rotation.w))
                       for t in msg.transforms]
-        frames, problems = self.frames.frames(msg.header.frame_id, stamp.to_sec(), detections)
+        parent = msg.header.frame_id
+        if parent and parent != self.frames.default_parent and not self.known_frame(parent):
+            self.warn('frame', 'fiducial_broadcaster: /fiducial_transforms dropped: frame_id %r '
+                      'is neither ~camera_frame %r nor a frame in tf'
+                      % (parent, self.frames.default_parent))
+            return
+        frames, problems = self.frames.frames(parent, stamp.to_sec(), detections)
         for problem in problems:
-            rospy.logwarn_throttle(5.0, 'fiducial_broadcaster: %s' % problem)
+            self.warn(problem.kind, 'fiducial_broadcaster: /fiducial_transforms: %s'
+                      % problem.text)
         out = []
         for f in frames:
             t = TransformStamped()
@@ -68,6 +80,9 @@ class FiducialBroadcasterNode:
                 if not rospy.is_shutdown():
                     raise
             self.lockstep.produced('/tf')
+
+    def known_frame(self, frame):
+        return self.buffer._frameExists(frame.lstrip('/'))
 
     def report(self, _event):
         try:
