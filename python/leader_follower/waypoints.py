@@ -115,13 +115,22 @@ def parse_room(path, name, entry, warn=None):
     return Room(name, position, q)
 
 
+def _one_line(error):
+    """'line L, column C: problem (context)' of a YAMLError, which prints on several."""
+    mark = getattr(error, 'problem_mark', None)
+    problem = getattr(error, 'problem', None) or str(error).splitlines()[0]
+    where = 'line %d, column %d: ' % (mark.line + 1, mark.column + 1) if mark else ''
+    context = getattr(error, 'context', None)
+    return where + problem + (' (%s)' % context if context else '')
+
+
 def parse_waypoints(text, path='<string>', warn=None):
     try:
         data = yaml.load(text, Loader=_UniqueKeyLoader)
     except WaypointError as error:
         raise WaypointError('%s: %s' % (path, error)) from None
     except yaml.YAMLError as error:
-        raise WaypointError('%s: not valid YAML: %s' % (path, error)) from None
+        raise WaypointError('%s: not valid YAML: %s' % (path, _one_line(error))) from None
     if data is None:
         return []
     if not isinstance(data, dict):
