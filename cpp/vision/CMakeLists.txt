@@ -19,7 +19,8 @@ target_link_libraries(leader_follower_renderer
 add_library(leader_follower_detector
   corner_refine.cpp
   detector.cpp
-  fiducial_params.cpp)
+  fiducial_params.cpp
+  input_check.cpp)
 target_include_directories(leader_follower_detector PUBLIC ${LF_INCLUDE_DIR})
 target_link_libraries(leader_follower_detector
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
@@ -53,6 +54,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vision
     test/test_appearance.cpp
     test/test_fiducial_params.cpp
+    test/test_input_check.cpp
     test/test_camera_effects.cpp
     test/test_frame_schedule.cpp
     test/test_round_trip.cpp

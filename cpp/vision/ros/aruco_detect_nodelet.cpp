@@ -7,6 +7,9 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include <algorithm>
+#include <array>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <opencv2/aruco.hpp>
@@ -15,6 +18,7 @@
 
 #include "leader_follower/ros/lockstep_participant.hpp"
 #include "leader_follower/vision/detector.hpp"
+#include "leader_follower/vision/input_check.hpp"
 
 namespace leader_follower {
 namespace vision {
@@ -73,8 +77,11 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
   }
 
   void onInfo(const sensor_msgs::CameraInfoConstPtr& info) {
-    if (info->K[0] == 0.0 || info->K[4] == 0.0) {
-      NODELET_WARN_THROTTLE(5.0, "aruco_detect: CameraInfo has invalid intrinsics (K all zeros)");
+    std::array<double, 9> k;
+    std::copy(info->K.begin(), info->K.end(), k.begin());
+    if (const InputProblem problem =
+            cameraProblem(info->width, info->height, k, info->D.data(), info->D.size())) {
+      warnDropped(problem, info_sub_.getTopic());
       return;
     }
     PinholeCamera camera;
@@ -90,6 +97,28 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
     camera_ = camera;
     info_frame_ = info->header.frame_id;
     have_info_ = true;
+  }
+
+  // One warning per kind of problem every kWarnPeriod of wall time (log lines are for people).
+  void warnDropped(const InputProblem& problem, const std::string& topic) {
+    static constexpr double kWarnPeriod = 5.0;
+    const ros::WallTime now = ros::WallTime::now();
+    {
+      std::lock_guard<std::mutex> lock(warn_mutex_);
+      auto last = last_warned_.find(problem.kind);
+      if (last != last_warned_.end() && (now - last->second).toSec() < kWarnPeriod) return;
+      last_warned_[problem.kind] = now;
+    }
+    NODELET_WARN("aruco_detect: %s dropped: %s", topic.c_str(), problem.text.c_str());
+  }
+
+  static int bytesPerPixel(const std::string& encoding) {
+    namespace enc = sensor_msgs::image_encodings;
+    try {
+      return enc::numChannels(encoding) * (enc::bitDepth(encoding) / 8);
+    } catch (const std::exception&) {
+      return 0;  // an encoding sensor_msgs does not know
+    }
   }
 
   // The image without a copy for the encodings a camera sends; through cv_bridge otherwise.
@@ -121,13 +150,19 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
       have_info = have_info_;
       info_frame = info_frame_;
     }
+    const ImageLayout layout{msg->encoding, bytesPerPixel(msg->encoding),
+                             msg->width,    msg->height,
+                             msg->step,     msg->data.size()};
+    if (const InputProblem problem = imageProblem(layout, have_info ? &camera : nullptr)) {
+      warnDropped(problem, image_sub_.getTopic());
+      return;
+    }
     const bool pose = detector_->config().do_pose_estimation && have_info;
     try {
       image = view(msg, &bgr, &keep);
       found = detector_->detect(image, pose ? &camera : nullptr, msg->header.stamp.toSec(), bgr);
     } catch (const std::exception& e) {
-      NODELET_ERROR_THROTTLE(5.0, "aruco_detect: cannot use the image (%s): %s",
-                             msg->encoding.c_str(), e.what());
+      warnDropped({"convert", msg->encoding + ": " + e.what()}, image_sub_.getTopic());
       return;
     }
     std_msgs::Header header = msg->header;
@@ -215,6 +250,8 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
   bool have_info_ = false;
   bool publish_images_ = false;
   std::string info_frame_;
+  std::mutex warn_mutex_;
+  std::map<std::string, ros::WallTime> last_warned_;  // kind of problem -> its last warning
   ros::Publisher vertices_pub_, transforms_pub_, images_pub_;
   ros::Subscriber info_sub_, image_sub_;
   std::unique_ptr<LockstepParticipant> lockstep_;  // each image taken in, each detection out
