@@ -5,6 +5,7 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -484,6 +485,13 @@ void SimulatorRos::publishStatic() {
 }
 
 void SimulatorRos::onCommand(size_t robot, const geometry_msgs::Twist::ConstPtr& msg) {
+  if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z)) {
+    ROS_WARN_THROTTLE(5.0,
+                      "world_simulator: %s dropped: linear.x = %g, angular.z = %g "
+                      "must be finite (the robot keeps its last command)",
+                      robots_[robot].cmd_vel.getTopic().c_str(), msg->linear.x, msg->angular.z);
+    return;
+  }
   auto lock = lockForCallback();
   world_->setCommand(robot, msg->linear.x, msg->angular.z);
 }
