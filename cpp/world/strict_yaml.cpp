@@ -24,8 +24,12 @@ void StrictYaml::fail(const std::string& path, const YAML::Node& value,
 void StrictYaml::expectMap(const YAML::Node& node, const std::string& path,
                            const std::set<std::string>& allowed) const {
   if (!node.IsMap()) fail(path.empty() ? "(file)" : path, node, "must be a mapping");
+  std::set<std::string> seen;
   for (const auto& entry : node) {
+    if (!entry.first.IsScalar())
+      fail(path.empty() ? "(file)" : path, entry.first, "a key must be a name");
     const std::string key = entry.first.Scalar();
+    if (!seen.insert(key).second) fail(join(path, key), YAML::Node(), "key given twice");
     if (!allowed.count(key)) {
       std::string known;
       for (const auto& name : allowed) known += (known.empty() ? "" : ", ") + name;

@@ -164,6 +164,7 @@ WorldConfig parseWorldFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(path, "(file)", "", std::string("is not valid YAML: ") + e.what());
   }
+  if (root.IsNull()) throw ConfigError(path, "(file)", "", "is empty");
   const StrictYaml y(path);
   y.expectMap(root, "", {"map", "unknown_is_solid", "physics", "robots", "appearance"});
 
