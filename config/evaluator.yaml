@@ -59,6 +59,13 @@ respawn_grace: 15.0
 # lockstep_startup_timeout, the simulator's wait for the nodes to join at the start).
 stall_timeout: 90.0
 
+# The run's world file and waypoint file, checked before the run with the simulator's and
+# the leader's loaders: a file they cannot use ends the run at once with outcome error, the
+# loader's message (file, key or room, field, value) in metrics.json's errors. '' = not
+# checked. mission.launch gives both. Default ''.
+world_file: ''
+waypoint_file: ''
+
 # Folder for metrics.json and summary.txt (created if missing; relative to the node's
 # working directory, which roslaunch sets to ROS_HOME). Default ".".
 output_dir: .

@@ -102,6 +102,9 @@
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="time_limit" value="$(arg time_limit)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <!-- checked before the run: a file the simulator or the leader cannot use ends it at once -->
+    <param name="world_file" value="$(eval world if world_is_path else find('leader_follower') + '/config/worlds/' + world + '.yaml')"/>
+    <param name="waypoint_file" value="$(arg waypoints)"/>
   </node>
 
   <include if="$(arg record)" file="$(find leader_follower)/launch/record.launch">

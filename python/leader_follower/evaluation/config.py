@@ -28,11 +28,14 @@ class EvaluatorConfig:
     startup_timeout: float = 60.0
     respawn_grace: float = 15.0
     stall_timeout: float = 90.0
+    world_file: str = ''
+    waypoint_file: str = ''
 
 
 _POSITIVE = ('loss_timeout', 'room_tolerance', 'sample_period', 'time_limit',
              'final_distance_limit', 'startup_timeout', 'respawn_grace', 'stall_timeout')
 _NON_NEGATIVE = ('moving_speed', 'contact_merge', 'settle_time')
+_MAY_BE_EMPTY = ('output_dir', 'world_file', 'waypoint_file')
 
 
 def _number(source, key, value):
@@ -51,7 +54,7 @@ def _check(source, key, value, default):
             raise ConfigError(f'{source}: {key} = {value!r}: expected an integer >= 0')
         return value
     if isinstance(default, str):
-        if not isinstance(value, str) or (key != 'output_dir' and not value):
+        if not isinstance(value, str) or (key not in _MAY_BE_EMPTY and not value):
             raise ConfigError(f'{source}: {key} = {value!r}: expected a non-empty string')
         return value
     if key == 'watch_nodes':

@@ -18,6 +18,7 @@ from visualization_msgs.msg import MarkerArray
 from leader_follower.evaluation import end_condition
 from leader_follower.evaluation.config import ConfigError, load_config
 from leader_follower.evaluation.estimate_sampler import EstimateSampler
+from leader_follower.evaluation.input_files import input_file_errors
 from leader_follower.evaluation.metrics import compute_metrics
 from leader_follower.evaluation.node_probe import probe_node
 from leader_follower.evaluation.node_watch import NodeWatch
@@ -223,7 +224,13 @@ def main(argv=None):
         config = load_config(rospy.get_param('~', {}), source=rospy.get_name())
     except ConfigError as error:
         rospy.logfatal(str(error))
-        _write_config_error(rospy.get_param('~output_dir', '.'), str(error))
+        _write_config_error(rospy.get_param('~output_dir', '.'), [str(error)])
+        return end_condition.EXIT_STATUS[end_condition.ERROR]
+    errors = input_file_errors(config.world_file, config.waypoint_file)
+    if errors:
+        for error in errors:
+            rospy.logfatal(f'evaluator: error: {error}')
+        _write_config_error(config.output_dir, errors)
         return end_condition.EXIT_STATUS[end_condition.ERROR]
     node = EvaluatorNode(config)
     rospy.spin()
@@ -235,7 +242,7 @@ def main(argv=None):
     return node.exit_status
 
 
-def _write_config_error(output_dir, error):
+def _write_config_error(output_dir, errors):
     """metrics.json of a run that could not start, when output_dir is usable."""
     if not isinstance(output_dir, str):
         return
@@ -243,6 +250,6 @@ def _write_config_error(output_dir, error):
     try:
         write_json(path, {'outcome': end_condition.ERROR,
                           'exit_status': end_condition.EXIT_STATUS[end_condition.ERROR],
-                          'errors': [error]})
+                          'errors': list(errors)})
     except OSError as write_error:
         rospy.logerr(f'evaluator: cannot write {path}: {write_error}')
