@@ -1,5 +1,6 @@
 """make demo's script exits non-zero when the mission does not succeed, and the metrics
-name what failed: here a room inside a box that the leader cannot reach."""
+name what failed: here a room inside a box and one outside the map, which the leader
+cannot reach; it drives the rest of the tour."""
 import json
 import os
 import socket
@@ -26,7 +27,8 @@ def test_demo_fails_and_names_the_unreachable_room(tmp_path):
     assert '[demo] outcome: failed' in done.stdout
     metrics = json.loads((tmp_path / 'metrics.json').read_text())
     assert metrics['outcome'] == 'failed' and metrics['exit_status'] == 1
-    assert metrics['rooms']['names_missed'] == ['box_inside']
+    assert metrics['rooms']['names_missed'] == ['box_inside', 'outside']
+    assert metrics['rooms']['reached'] == 2
     texts = [failure['text'] for failure in metrics['failed_criteria']]
-    assert 'rooms reached 2 of 3; not reached: box_inside' in texts
-    assert 'not reached: box_inside' in (tmp_path / 'summary.txt').read_text()
+    assert 'rooms reached 2 of 4; not reached: box_inside, outside' in texts
+    assert 'not reached: box_inside, outside' in (tmp_path / 'summary.txt').read_text()
