@@ -66,7 +66,9 @@ INSTANTIATE_TEST_SUITE_P(
                      "inside a wall"},
         InvalidWorld{"invalid_overlapping.yaml", "robots[1].pose", "overlaps robot 'leader'"},
         InvalidWorld{"invalid_outside_map.yaml", "robots[0].pose", "outside the map"},
-        InvalidWorld{"invalid_not_yaml.yaml", "(file)", "is not valid YAML"}));
+        InvalidWorld{"invalid_not_yaml.yaml", "(file)", "is not valid YAML"},
+        InvalidWorld{"invalid_duplicate_key.yaml", "robots[0].pose.x", "key given twice"},
+        InvalidWorld{"invalid_empty.yaml", "(file)", "is empty"}));
 
 TEST(WorldConfig, MissingWorldFileIsAConfigError) {
   EXPECT_CONTAINS(errorOf("no_such_world.yaml"), "cannot be read");
