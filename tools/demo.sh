@@ -35,8 +35,12 @@ if [[ -f "$out/mission.bag" ]]; then
   echo "[demo] exporting pictures and video from the bag"
   if ! /usr/bin/python3 "$repo/python/scripts/export_bag" "$out/mission.bag" --out "$out" \
       >"$out/export.log" 2>&1; then
-    echo "[demo] FAILED: export from the bag; see $out/export.log"
-    exit 1
+    if [[ "$outcome" == succeeded ]]; then
+      echo "[demo] FAILED: export from the bag; see $out/export.log"
+      exit 1
+    fi
+    # a run that ended early (e.g. outcome error for a bad file) may have recorded nothing
+    echo "[demo] no pictures from the bag: $(tail -n 1 "$out/export.log")"
   fi
 fi
 echo "[demo] outputs in $out:"

@@ -188,5 +188,5 @@ def test_mission_with_a_bad_file_ends_within_30_s_with_outcome_error(tmp_path, w
     metrics = json.loads((tmp_path / 'out' / 'metrics.json').read_text())
     assert metrics['outcome'] == 'error' and metrics['exit_status'] == 4, output
     assert len(metrics['errors']) == 1 and message in metrics['errors'][0], metrics
-    assert 'evaluator: error: ' in output and message in output
+    assert '[evaluator] error: ' + metrics['errors'][0] + '; metrics in ' in output, output
     assert 'Traceback' not in output, output[output.index('Traceback') - 300:][:2000]

@@ -227,10 +227,9 @@ def main(argv=None):
         _write_config_error(rospy.get_param('~output_dir', '.'), [str(error)])
         return end_condition.EXIT_STATUS[end_condition.ERROR]
     errors = input_file_errors(config.world_file, config.waypoint_file)
-    if errors:
-        for error in errors:
-            rospy.logfatal(f'evaluator: error: {error}')
-        _write_config_error(config.output_dir, errors)
+    if errors:  # the one line that names the file, printed as the run's end always is
+        path = _write_config_error(config.output_dir, errors)
+        print(f'[evaluator] error: {"; ".join(errors)}; metrics in {path}', flush=True)
         return end_condition.EXIT_STATUS[end_condition.ERROR]
     node = EvaluatorNode(config)
     rospy.spin()
@@ -243,9 +242,9 @@ def main(argv=None):
 
 
 def _write_config_error(output_dir, errors):
-    """metrics.json of a run that could not start, when output_dir is usable."""
+    """metrics.json of a run that could not start, when output_dir is usable; its path."""
     if not isinstance(output_dir, str):
-        return
+        return None
     path = os.path.join(os.path.abspath(os.path.expanduser(output_dir)), 'metrics.json')
     try:
         write_json(path, {'outcome': end_condition.ERROR,
@@ -253,3 +252,4 @@ def _write_config_error(output_dir, errors):
                           'errors': list(errors)})
     except OSError as write_error:
         rospy.logerr(f'evaluator: cannot write {path}: {write_error}')
+    return path
