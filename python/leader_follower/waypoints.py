@@ -10,6 +10,7 @@ Reading is strict (every error names the file, the room and the field); writing 
 import math
 import os
 import re
+import reprlib
 import tempfile
 from dataclasses import dataclass
 
@@ -18,6 +19,10 @@ import yaml
 ROOM_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*$')
 END_ROOM = 'end'
 FIELDS = {'position': ('x', 'y', 'z'), 'orientation': ('x', 'y', 'z', 'w')}
+# A value in a message: at most a few items per level and a few levels, so that a value
+# built from YAML aliases (millions of items) is shown at once.
+_SHOW = reprlib.Repr()
+_SHOW.maxlevel, _SHOW.maxlist, _SHOW.maxdict, _SHOW.maxstring, _SHOW.maxother = 2, 4, 4, 60, 60
 
 
 class WaypointError(ValueError):
@@ -65,8 +70,8 @@ def validate_room_name(name):
 
 def _number(path, room, field, key, value):
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise WaypointError('%s: room %s: %s.%s = %r is not a number'
-                            % (path, room, field, key, value))
+        raise WaypointError('%s: room %s: %s.%s = %s is not a number'
+                            % (path, room, field, key, _SHOW.repr(value)))
     if not math.isfinite(value):
         raise WaypointError('%s: room %s: %s.%s = %r is not finite'
                             % (path, room, field, key, value))
@@ -78,8 +83,8 @@ def _vector(path, room, field, entry):
         raise WaypointError('%s: room %s: missing %s' % (path, room, field))
     value = entry[field]
     if not isinstance(value, dict):
-        raise WaypointError('%s: room %s: %s = %r must be a mapping of %s'
-                            % (path, room, field, value, ', '.join(FIELDS[field])))
+        raise WaypointError('%s: room %s: %s = %s must be a mapping of %s'
+                            % (path, room, field, _SHOW.repr(value), ', '.join(FIELDS[field])))
     unknown = sorted(set(value) - set(FIELDS[field]), key=str)
     if unknown:
         raise WaypointError('%s: room %s: %s has unknown key %r'
@@ -96,8 +101,8 @@ def parse_room(path, name, entry, warn=None):
     except WaypointError as error:
         raise WaypointError('%s: %s' % (path, error)) from None
     if not isinstance(entry, dict):
-        raise WaypointError('%s: room %s: %r must be a mapping with position and orientation'
-                            % (path, name, entry))
+        raise WaypointError('%s: room %s: %s must be a mapping with position and orientation'
+                            % (path, name, _SHOW.repr(entry)))
     unknown = sorted(set(entry) - set(FIELDS), key=str)
     if unknown:
         raise WaypointError('%s: room %s: unknown key %r (expected position, orientation)'
