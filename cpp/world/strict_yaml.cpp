@@ -8,12 +8,46 @@
 namespace leader_follower {
 namespace world {
 
+namespace {
+
+// A value in flow style, cut after kShowLimit characters: a value built from YAML aliases
+// can hold millions of items, and its message must still come at once.
+constexpr size_t kShowLimit = 80;
+
+void appendShown(const YAML::Node& node, std::string* out) {
+  if (out->size() > kShowLimit) return;
+  if (node.IsScalar()) {
+    *out += node.Scalar();
+  } else if (node.IsSequence() || node.IsMap()) {
+    *out += node.IsMap() ? "{" : "[";
+    bool first = true;
+    for (const auto& entry : node) {
+      if (out->size() > kShowLimit) {
+        *out += ", ...";
+        break;
+      }
+      if (!first) *out += ", ";
+      first = false;
+      if (node.IsMap()) {
+        appendShown(entry.first, out);
+        *out += ": ";
+        appendShown(entry.second, out);
+      } else {
+        appendShown(entry, out);
+      }
+    }
+    *out += node.IsMap() ? "}" : "]";
+  }  // null: nothing, as YAML::Emitter shows it
+}
+
+}  // namespace
+
 std::string StrictYaml::show(const YAML::Node& node) {
-  if (!node) return "";
+  if (!node || node.IsNull()) return "";
   if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
+  std::string out;
+  appendShown(node, &out);
+  return out;
 }
 
 void StrictYaml::fail(const std::string& path, const YAML::Node& value,

@@ -16,7 +16,20 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 MAP = os.path.join(ROOT, 'maps', 'quick_test.yaml')
 POSE = '{position: {x: 4.8, y: 1.0, z: 0.0}, orientation: {x: 0, y: 0, z: 0, w: 1}}'
 
+
+def _alias_bomb(indent):
+    """A YAML list of 9**10 items in ten lines (each level is nine aliases of the last)."""
+    lines = [indent + '- &l0 [x, x, x, x, x, x, x, x, x]']
+    lines += [indent + '- &l%d [%s]' % (n, ', '.join(['*l%d' % (n - 1)] * 9))
+              for n in range(1, 10)]
+    return '\n'.join(lines) + '\n'
+
+
 WAYPOINT_CASES = {
+    'alias_bomb': ('east:\n  orientation: {x: 0, y: 0, z: 0, w: 1}\n  position:\n'
+                   + _alias_bomb('    '),
+                   r"rooms.yaml: room east: position = \[\['x', 'x', 'x', 'x', \.\.\.\], .*"
+                   r'must be a mapping of x, y, z$'),
     'syntax_error': ('east: [\n', r'rooms.yaml: not valid YAML: line 2, column 1: '),
     'unhashable_key': ('? [a, b]\n: %s\n' % POSE,
                        r'rooms.yaml: line 1: a key must be a room or field name, got a list'),
@@ -89,6 +102,9 @@ LEADER = '  - name: leader\n    pose: {x: 2.0, y: 1.0}\n'
 FOLLOWER = '  - name: follower\n    pose: {x: 1.0, y: 1.0}\n'
 
 WORLD_CASES = {
+    'alias_bomb': (_world('  - name: leader\n    pose:\n' + _alias_bomb('      ')),
+                   r"world.yaml: robots\[0\].pose = '\[\[x, x, x, x, x, x, x, x, x\], .*\.\.\..*': "
+                   r'must be a mapping$'),
     'syntax_error': ('map: [unclosed\nrobots: {\n', r"world.yaml: \(file\): is not valid YAML"),
     'empty': ('', r'world.yaml: \(file\): is empty$'),
     'only_comments': ('# a world to come\n', r'world.yaml: \(file\): is empty$'),
