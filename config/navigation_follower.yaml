@@ -1,9 +1,10 @@
 # Overrides of config/navigation.yaml for the follower: the Waffle's full speed, faster than
 # the leader. Same units.
-# Default here 0.26 m/s.
-max_vel_x: 0.26
-# Default here 1.82 rad/s.
-max_vel_theta: 1.82
 # The follower re-sends goals several times a second: check the plan twice a second.
 # Default here 2.0 Hz (navigation.yaml: 1.0).
 planner_frequency: 2.0
+DWAPlannerROS:
+  # Default here 0.26 m/s.
+  max_vel_x: 0.26
+  # Default here 1.82 rad/s.
+  max_vel_theta: 1.82

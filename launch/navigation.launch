@@ -18,7 +18,7 @@
           output="screen" required="$(arg required)">
       <rosparam command="load" file="$(find leader_follower)/config/navigation.yaml"/>
       <rosparam if="$(arg has_robot_params)" command="load" file="$(arg robot_params)"/>
-      <param name="robot_base_frame" value="$(arg robot)_tf/base_footprint"/>
+      <param name="global_costmap/robot_base_frame" value="$(arg robot)_tf/base_footprint"/>
     </node>
     <group if="$(arg nodelet)">
       <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
@@ -27,7 +27,7 @@
             args="load leader_follower/MoveBaseNodelet $(arg manager)">
         <rosparam command="load" file="$(find leader_follower)/config/navigation.yaml"/>
         <rosparam if="$(arg has_robot_params)" command="load" file="$(arg robot_params)"/>
-        <param name="robot_base_frame" value="$(arg robot)_tf/base_footprint"/>
+        <param name="global_costmap/robot_base_frame" value="$(arg robot)_tf/base_footprint"/>
       </node>
     </group>
   </group>

@@ -125,7 +125,7 @@ def bench_controller(costmap, pairs, limit_s, controller):
         now, dt = 0.0, 0.1
         while now < limit_s:
             step = navigator.update(pose, now, dt)
-            if step["state"] != "following":
+            if step["state"] not in ("planning", "controlling", "clearing"):
                 break
             errors.append(step["tracking_error"])
             pose = _nav.integrate_unicycle(pose, step["v"], step["w"], dt)
@@ -141,7 +141,7 @@ def robot_params(robot):
     params = {}
     for name in ('navigation.yaml', f'navigation_{robot}.yaml'):
         with open(os.path.join(REPO, 'config', name), encoding='utf-8') as f:
-            params.update(yaml.safe_load(f) or {})
+            params.update((yaml.safe_load(f) or {}).get('DWAPlannerROS', {}))
     return {key: params[key] for key in ('max_vel_x', 'min_vel_x', 'max_vel_theta')}
 
 
@@ -185,9 +185,9 @@ def bench_stress(_args):
         feed_scan(costmap, world, robot)
         start = world.time
         error = navigator.start(world.pose(robot), tuple(case['goal']), start)
-        state, text = ('aborted', error) if error else ('following', '')
+        state, text = ('aborted', error) if error else ('planning', '')
         length = _path_length(navigator.plan()) if not error else 0.0
-        while state in ('following', 'rotating_recovery') and world.time - start < 150.0:
+        while state in ('planning', 'controlling', 'clearing') and world.time - start < 150.0:
             if world.scan_due(robot):
                 feed_scan(costmap, world, robot)
             step = navigator.update(world.pose(robot), world.time, CONTROL_DT)

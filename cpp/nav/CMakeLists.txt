@@ -6,6 +6,9 @@ add_library(leader_follower_nav
   controller.cpp
   motion_check.cpp
   navigator.cpp
+  recovery.cpp
+  plugins.cpp
+  make_plan.cpp
   goal_check.cpp)
 target_include_directories(leader_follower_nav PUBLIC ${LF_INCLUDE_DIR})
 target_include_directories(leader_follower_nav SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

@@ -131,7 +131,10 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
   out.tracking_error = updateProgress(pose);
   const Point2D& goal = path_.back();
   const double goal_dist = std::hypot(goal.x - pose.x, goal.y - pose.y);
-  if (goal_dist <= params_.xy_goal_tolerance) xy_reached_ = true;
+  if (goal_dist <= params_.xy_goal_tolerance)
+    xy_reached_ = true;
+  else if (!params_.latch_xy_goal_tolerance)
+    xy_reached_ = false;
 
   Twist target;
   Point2D aim = goal;

@@ -113,6 +113,11 @@ void OmplPlanner::buildRoadmap() {
 
 OmplPlanner::~OmplPlanner() = default;
 
+std::string OmplPlanner::describe() const {
+  return "OMPL PRM roadmap of " + std::to_string(roadmap_.milestoneCount()) +
+         " milestones, RRT-Connect around laser obstacles";
+}
+
 bool OmplPlanner::segmentFree(const Point2D& a, const Point2D& b, double min_distance) const {
   const double length = std::hypot(b.x - a.x, b.y - a.y);
   const int n = std::max(1, static_cast<int>(std::ceil(length / (0.5 * costmap_.resolution()))));

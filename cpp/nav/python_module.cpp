@@ -98,21 +98,7 @@ py::list toList(const nav::Path& path) {
 
 nav::Point2D toPoint(const std::pair<double, double>& p) { return {p.first, p.second}; }
 
-const char* stateName(nav::NavState state) {
-  switch (state) {
-    case nav::NavState::kIdle:
-      return "idle";
-    case nav::NavState::kFollowing:
-      return "following";
-    case nav::NavState::kRotatingRecovery:
-      return "rotating_recovery";
-    case nav::NavState::kSucceeded:
-      return "succeeded";
-    case nav::NavState::kAborted:
-      return "aborted";
-  }
-  return "unknown";
-}
+const char* stateName(nav::NavState state) { return nav::navStateName(state); }
 
 }  // namespace
 

@@ -76,26 +76,39 @@ def load(name):
         return f.read()
 
 
+def flatten(tree, prefix=''):
+    """A nested parameter file as {'ns/name': value}."""
+    out = {}
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            out.update(flatten(value, prefix + key + '/'))
+        else:
+            out[prefix + key] = value
+    return out
+
+
 def test_every_navigation_key_is_commented_with_its_default():
     text = load('navigation.yaml')
-    keys = yaml.safe_load(text)
+    assert flatten(yaml.safe_load(text))
     lines = text.splitlines()
-    for key in keys:
-        index = next(i for i, line in enumerate(lines) if re.match(key + ':', line))
+    leaf = re.compile(r'\s*\w+:\s*[^\s#]')  # a key with its value on the same line
+    for index, line in enumerate(lines):
+        if not leaf.match(line):
+            continue
         i = index - 1
-        while i >= 0 and re.match(r'\w+:', lines[i]):  # keys sharing one comment
+        while i >= 0 and leaf.match(lines[i]):  # keys sharing one comment
             i -= 1
         comment = []
-        while i >= 0 and lines[i].startswith('#'):
+        while i >= 0 and lines[i].lstrip().startswith('#'):
             comment.insert(0, lines[i])
             i -= 1
-        assert 'Default' in ' '.join(comment), key
+        assert 'Default' in ' '.join(comment), line
 
 
 def test_the_leader_is_slower_than_the_follower():
-    common = yaml.safe_load(load('navigation.yaml'))
-    leader = {**common, **yaml.safe_load(load('navigation_leader.yaml'))}
-    follower = {**common, **yaml.safe_load(load('navigation_follower.yaml'))}
+    common = flatten(yaml.safe_load(load('navigation.yaml')))
+    leader = {**common, **flatten(yaml.safe_load(load('navigation_leader.yaml')))}
+    follower = {**common, **flatten(yaml.safe_load(load('navigation_follower.yaml')))}
     assert set(leader) == set(common) and set(follower) == set(common)  # overrides only
-    assert leader['max_vel_x'] < follower['max_vel_x'] <= 0.26
-    assert follower['max_vel_theta'] <= 1.82
+    assert leader['DWAPlannerROS/max_vel_x'] < follower['DWAPlannerROS/max_vel_x'] <= 0.26
+    assert follower['DWAPlannerROS/max_vel_theta'] <= 1.82

@@ -35,9 +35,9 @@ def drive_to(world, costmap, navigator, robot, goal, limit_s=120.0):
     ticks = round(CONTROL_DT / world.dt)
     start = world.time
     assert navigator.start(world.pose(robot), goal, start) == ''
-    step = {'state': 'following'}
+    step = {'state': 'planning'}
     errors = []
-    while step['state'] in ('following', 'rotating_recovery') and world.time - start < limit_s:
+    while step['state'] in ('planning', 'controlling', 'clearing') and world.time - start < limit_s:
         if world.scan_due(robot):
             feed_scan(costmap, world, robot)
         step = navigator.update(world.pose(robot), world.time, CONTROL_DT)

@@ -197,7 +197,7 @@ class MoveBaseTest(unittest.TestCase):
         contacts = len(self.contacts)
         state, text = self.run_goal(goal_at(4.2, 1.0), limit=150.0)
         self.assertEqual(state, GoalStatus.ABORTED)
-        self.assertIn('stuck after recovery', text)
+        self.assertIn('even after the recovery behaviours', text)
         self.assertEqual(self.contacts[contacts:], [])  # it never drove into the follower
 
     def test_7_costmap_for_rviz(self):

@@ -64,7 +64,7 @@ class NavStressTest(unittest.TestCase):
         wait_for(lambda: len(cls.truth) == len(ROBOTS), 'ground truth')
         rospy.wait_for_service('/world/set_robot_pose', WALL_LIMIT)
         cls.set_pose = rospy.ServiceProxy('/world/set_robot_pose', SetRobotPose)
-        cls.max_vel_x = {robot: rospy.get_param(f'/{robot}/move_base/max_vel_x')
+        cls.max_vel_x = {robot: rospy.get_param(f'/{robot}/move_base/DWAPlannerROS/max_vel_x')
                          for robot in ROBOTS}
         cls.results = []
 

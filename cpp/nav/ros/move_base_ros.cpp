@@ -8,7 +8,10 @@
 #include <cmath>
 
 #include "leader_follower/nav/goal_check.hpp"
+#include "leader_follower/nav/make_plan.hpp"
 #include "leader_follower/nav/motion_check.hpp"
+#include "leader_follower/nav/plugins.hpp"
+#include "leader_follower/nav/unicycle.hpp"
 
 namespace leader_follower {
 namespace nav {
@@ -42,34 +45,39 @@ OccupancyMap toOccupancyMap(const nav_msgs::OccupancyGrid& msg) {
 
 MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), params_(readMoveBaseParams(nh, pnh)), tf_listener_(tf_buffer_) {
+  for (const std::string& warning : params_.warnings) ROS_WARN("move_base: %s", warning.c_str());
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
-  plan_pub_ = nh_.advertise<nav_msgs::Path>("move_base/NavfnROS/plan", 1, true);
-  costmap_pub_ =
-      nh_.advertise<nav_msgs::OccupancyGrid>("move_base/global_costmap/costmap", 1, true);
+  plan_pub_ =
+      pnh_.advertise<nav_msgs::Path>(pluginNamespace(params_.base_global_planner) + "/plan", 1, true);
+  local_plan_pub_ =
+      pnh_.advertise<nav_msgs::Path>(pluginNamespace(params_.base_local_planner) + "/local_plan", 1);
+  costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
+  local_costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("local_costmap/costmap", 1);
   goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
-  current_goal_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("move_base/current_goal", 1, true);
+  current_goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
+  // As move_base: the action server starts (advertises) once the map and the costmap exist.
   server_ = std::make_unique<Server>(nh_, "move_base", false);
   server_->registerGoalCallback([this] { onGoal(); });
   server_->registerPreemptCallback([this] { onPreempt(); });
   map_sub_ = nh_.subscribe(params_.map_topic, 1, &MoveBaseRos::onMap, this);
-  scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseRos::onScan, this);
+  for (const std::string& topic : params_.scan_topics)
+    scan_subs_.push_back(nh_.subscribe(topic, 1, &MoveBaseRos::onScan, this));
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseRos::onOdom, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseRos::onSimpleGoal, this);
   request_sub_ = nh_.subscribe("cmd_vel_request", 1, &MoveBaseRos::onVelocityRequest, this);
-  ros::NodeHandle service_nh(nh_);
-  service_nh.setCallbackQueue(&service_queue_);
-  make_plan_srv_ =
-      service_nh.advertiseService("move_base/make_plan", &MoveBaseRos::onMakePlan, this);
+  clear_costmaps_srv_ = pnh_.advertiseService("clear_costmaps", &MoveBaseRos::onClearCostmaps, this);
   service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
   service_spinner_->start();
   control_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.controller_frequency),
                                    &MoveBaseRos::onControl, this);
-  costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.costmap_publish_frequency),
+  costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.global_publish_frequency),
                                    &MoveBaseRos::onPublishCostmap, this);
-  server_->start();
-  lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(),
-                                                    std::vector<ros::Subscriber>{scan_sub_});
-  ROS_INFO("move_base: robot frame %s in %s, max_vel_x %.2f m/s; waiting for %s",
+  if (params_.local_publish_frequency > 0.0)
+    local_costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.local_publish_frequency),
+                                           &MoveBaseRos::onPublishLocalCostmap, this);
+  lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(), scan_subs_);
+  ROS_INFO("move_base: %s and %s, robot frame %s in %s, max_vel_x %.2f m/s; waiting for %s",
+           params_.base_global_planner.c_str(), params_.base_local_planner.c_str(),
            params_.robot_base_frame.c_str(), params_.global_frame.c_str(),
            params_.controller.max_vel_x, params_.map_topic.c_str());
 }
@@ -84,13 +92,15 @@ void MoveBaseRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   std::unique_ptr<Navigator> navigator;
   try {
     costmap = std::make_unique<Costmap>(toOccupancyMap(*msg), params_.costmap);
-    navigator = std::make_unique<Navigator>(costmap.get(), params_.planner, params_.controller,
-                                            params_.navigator);
+    navigator = std::make_unique<Navigator>(
+        costmap.get(), makeGlobalPlanner(params_.base_global_planner, *costmap, params_.planner),
+        makeLocalPlanner(params_.base_local_planner, *costmap, params_.controller),
+        params_.navigator);
   } catch (const std::exception& e) {
     ROS_ERROR("move_base: cannot use the map on %s: %s", params_.map_topic.c_str(), e.what());
     return;
   }
-  const size_t milestones = navigator->planner().roadmap().milestoneCount();
+  const std::string planner = navigator->planner().describe();
   bool was_serving = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -100,8 +110,16 @@ void MoveBaseRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     serving_ = false;
     published_costmap_version_ = ~0ull;
   }
-  ROS_INFO("move_base: map %dx%d at %.3f m, roadmap of %zu milestones", msg->info.width,
-           msg->info.height, msg->info.resolution, milestones);
+  ROS_INFO("move_base: map %dx%d at %.3f m; %s", msg->info.width, msg->info.height,
+           msg->info.resolution, planner.c_str());
+  if (!server_started_) {
+    server_started_ = true;
+    ros::NodeHandle service_nh(pnh_);
+    service_nh.setCallbackQueue(&service_queue_);
+    make_plan_srv_ = service_nh.advertiseService("make_plan", &MoveBaseRos::onMakePlan, this);
+    server_->start();
+    ROS_INFO("move_base: the action server and make_plan are up");
+  }
   if (was_serving) {
     stopRobot();
     server_->setAborted(move_base_msgs::MoveBaseResult(), "the map changed while moving");
@@ -260,7 +278,10 @@ void MoveBaseRos::onGoal() {
       current_goal_pub_.publish(current);
     }
   }
-  if (error.empty()) return;
+  if (error.empty()) {
+    last_state_ = NavState::kIdle;
+    return;
+  }
   ROS_WARN("move_base: goal (%.2f, %.2f) in '%s' aborted: %s", goal->target_pose.pose.position.x,
            goal->target_pose.pose.position.y, goal->target_pose.header.frame_id.c_str(),
            error.c_str());
@@ -318,13 +339,19 @@ void MoveBaseRos::onControl(const ros::TimerEvent& event) {
     server_->setAborted(move_base_msgs::MoveBaseResult(), pose_error);
     return;
   }
-  if (!step.text.empty()) ROS_WARN("move_base: %s", step.text.c_str());
+  if (step.state != last_state_ && step.state != NavState::kSucceeded &&
+      step.state != NavState::kAborted)
+    ROS_INFO("move_base: %s", navStateName(step.state));
+  last_state_ = step.state;
+  if (!step.text.empty() && step.state != NavState::kAborted)
+    ROS_WARN("move_base: %s", step.text.c_str());
   if (step.state == NavState::kSucceeded) {
     stopRobot();
     server_->setSucceeded(move_base_msgs::MoveBaseResult(), "goal reached");
     return;
   }
   if (step.state == NavState::kAborted) {
+    ROS_WARN("move_base: goal aborted: %s", step.text.c_str());
     stopRobot();
     server_->setAborted(move_base_msgs::MoveBaseResult(), step.text);
     return;
@@ -334,6 +361,7 @@ void MoveBaseRos::onControl(const ros::TimerEvent& event) {
   cmd.angular.z = step.cmd.w;
   cmd_pub_.publish(cmd);
   if (lockstep_) lockstep_->sent(cmd_pub_.getTopic());
+  publishLocalPlan(robot, step.cmd, params_.controller.sim_time);
   move_base_msgs::MoveBaseFeedback feedback;
   feedback.base_position.header.stamp = ros::Time::now();
   feedback.base_position.header.frame_id = params_.global_frame;
@@ -360,7 +388,9 @@ bool MoveBaseRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan:
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (error.empty() && !navigator_) error = "no map received yet";
-    if (error.empty()) result = navigator_->planner().plan({start.x, start.y}, {goal.x, goal.y});
+    if (error.empty())
+      result = planWithinTolerance(navigator_->planner(), *costmap_, {start.x, start.y},
+                                   {goal.x, goal.y}, std::isfinite(req.tolerance) ? req.tolerance : 0.0);
   }
   if (error.empty() && !result.ok) error = result.error;
   if (!error.empty()) {
@@ -397,6 +427,71 @@ void MoveBaseRos::publishPlan(const Path& path, const ros::Time& stamp) {
     msg.poses.push_back(pose);
   }
   plan_pub_.publish(msg);
+}
+
+bool MoveBaseRos::onClearCostmaps(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (costmap_) costmap_->clearLaserObstacles();
+  return true;
+}
+
+void MoveBaseRos::publishLocalPlan(const Pose2D& robot, const Twist& cmd, double sim_time) {
+  if (local_plan_pub_.getNumSubscribers() == 0) return;
+  nav_msgs::Path msg;
+  msg.header.frame_id = params_.global_frame;
+  msg.header.stamp = ros::Time::now();
+  constexpr int kSteps = 10;
+  for (int i = 0; i <= kSteps; ++i) {
+    const Pose2D p = integrateUnicycle(robot, cmd, sim_time * i / kSteps);
+    geometry_msgs::PoseStamped pose;
+    pose.header = msg.header;
+    pose.pose.position.x = p.x;
+    pose.pose.position.y = p.y;
+    pose.pose.orientation = yawQuaternion(p.theta);
+    msg.poses.push_back(pose);
+  }
+  local_plan_pub_.publish(msg);
+}
+
+void MoveBaseRos::onPublishLocalCostmap(const ros::TimerEvent&) {
+  if (local_costmap_pub_.getNumSubscribers() == 0) return;
+  Pose2D robot;
+  std::string error;
+  if (!robotPose(&robot, &error)) return;
+  nav_msgs::OccupancyGrid msg;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!costmap_) return;
+    // The window of the whole costmap around the robot (costmap_2d's rolling window),
+    // axis-aligned in the map's grid.
+    const OccupancyMap& map = costmap_->map();
+    const double r = map.resolution;
+    const int w = std::max(1, static_cast<int>(std::lround(params_.local_width / r)));
+    const int h = std::max(1, static_cast<int>(std::lround(params_.local_height / r)));
+    int cx = 0, cy = 0;
+    map.worldToCell(robot.x, robot.y, &cx, &cy);
+    const int x0 = cx - w / 2, y0 = cy - h / 2;
+    const std::vector<int8_t> all = costmap_->toOccupancyData();
+    msg.info.width = w;
+    msg.info.height = h;
+    msg.info.resolution = r;
+    double ox = 0.0, oy = 0.0;
+    map.cellToWorld(x0, y0, &ox, &oy);
+    msg.info.origin.position.x = ox - 0.5 * r * std::cos(map.origin_yaw) + 0.5 * r * std::sin(map.origin_yaw);
+    msg.info.origin.position.y = oy - 0.5 * r * std::sin(map.origin_yaw) - 0.5 * r * std::cos(map.origin_yaw);
+    msg.info.origin.orientation = yawQuaternion(map.origin_yaw);
+    msg.data.assign(static_cast<size_t>(w) * h, -1);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int mx = x0 + x, my = y0 + y;
+        if (mx < 0 || my < 0 || mx >= map.width || my >= map.height) continue;
+        msg.data[static_cast<size_t>(y) * w + x] = all[static_cast<size_t>(my) * map.width + mx];
+      }
+  }
+  msg.header.frame_id = params_.global_frame;
+  msg.header.stamp = ros::Time::now();
+  msg.info.map_load_time = msg.header.stamp;
+  local_costmap_pub_.publish(msg);
 }
 
 void MoveBaseRos::onPublishCostmap(const ros::TimerEvent&) {

@@ -10,6 +10,7 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_srvs/Empty.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -24,9 +25,12 @@
 namespace leader_follower {
 namespace nav {
 
-// The ROS edge of navigation, move_base's contract: the `move_base` action, the
-// `move_base_simple/goal` topic, the `move_base/make_plan` service, cmd_vel only while a
-// goal is served, the plan and the costmap for rviz. Everything else is the Navigator.
+// The ROS edge of navigation, move_base's contract: the `move_base` action and
+// `~make_plan` (both only once the map has arrived), the `move_base_simple/goal` topic,
+// `~clear_costmaps`, cmd_vel only while a goal is served, `~current_goal`, the plans
+// (`~<planner>/plan`, `~<local planner>/local_plan`) and the costmaps
+// (`~global_costmap/costmap`, `~local_costmap/costmap`) for rviz. Everything else is the
+// Navigator.
 // Velocity requests of other nodes (`cmd_vel_request`) reach cmd_vel only while no goal is
 // served, and only after the same footprint check as the controller's (MotionCheck).
 class MoveBaseRos {
@@ -46,6 +50,9 @@ class MoveBaseRos {
   void onGoal();
   void onPreempt();
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
+  bool onClearCostmaps(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  void onPublishLocalCostmap(const ros::TimerEvent& event);
+  void publishLocalPlan(const Pose2D& robot, const Twist& cmd, double sim_time);
   void onControl(const ros::TimerEvent& event);
   void onPublishCostmap(const ros::TimerEvent& event);
 
@@ -62,10 +69,14 @@ class MoveBaseRos {
   MoveBaseParams params_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher cmd_pub_, plan_pub_, costmap_pub_, goal_pub_, current_goal_pub_;
-  ros::Subscriber map_sub_, scan_sub_, odom_sub_, simple_goal_sub_, request_sub_;
-  ros::ServiceServer make_plan_srv_;
-  ros::Timer control_timer_, costmap_timer_;
+  ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_, costmap_pub_, local_costmap_pub_,
+      goal_pub_, current_goal_pub_;
+  ros::Subscriber map_sub_, odom_sub_, simple_goal_sub_, request_sub_;
+  std::vector<ros::Subscriber> scan_subs_;
+  ros::ServiceServer make_plan_srv_, clear_costmaps_srv_;
+  ros::Timer control_timer_, costmap_timer_, local_costmap_timer_;
+  bool server_started_ = false;
+  NavState last_state_ = NavState::kIdle;
   std::unique_ptr<Server> server_;
   // make_plan is served by its own thread, so that a client never waits behind the control
   // cycle, the scans and the costmap publication in the node's queue.

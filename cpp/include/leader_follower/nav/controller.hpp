@@ -1,12 +1,13 @@
 #pragma once
 
 #include "leader_follower/nav/costmap.hpp"
+#include "leader_follower/nav/local_planner.hpp"
 #include "leader_follower/nav/motion_check.hpp"
 
 namespace leader_follower {
 namespace nav {
 
-// Names as in the TurtleBot3 DWA configuration where one exists.
+// Names as in dwa_local_planner (DWAPlannerROS/...) where one exists.
 struct ControllerParams {
   double max_vel_x = 0.26;               // m/s
   double min_vel_x = -0.1;               // m/s, < 0: backing out at up to this speed
@@ -16,6 +17,7 @@ struct ControllerParams {
   double acc_lim_theta = 3.2;            // rad/s^2
   double xy_goal_tolerance = 0.10;       // m
   double yaw_goal_tolerance = 0.17;      // rad
+  bool latch_xy_goal_tolerance = true;   // once within xy_goal_tolerance, only turn
   double lookahead_time = 1.5;           // s, lookahead distance = speed * lookahead_time ...
   double min_lookahead_dist = 0.25;      // m ... clamped to these bounds
   double max_lookahead_dist = 0.6;       // m
@@ -27,14 +29,6 @@ struct ControllerParams {
   int vth_samples = 9;                   // turn rates sampled when it is blocked
 };
 
-enum class ControlStatus { kFollowing, kRotatingToGoal, kReached, kBlocked };
-
-struct ControlOutput {
-  Twist cmd;
-  ControlStatus status = ControlStatus::kFollowing;
-  double tracking_error = 0.0;  // m from the robot to the plan
-};
-
 // Regulated pure pursuit on the global plan: turns on the spot towards the plan when the
 // heading error is large, slows with curvature, near obstacles and at the goal, keeps the
 // velocity and acceleration limits, and only sends a command whose footprint stays clear of
@@ -43,25 +37,23 @@ struct ControlOutput {
 // round or the other); when it is not, or the plan's command is blocked, DWA-style samples
 // of arcs and backing-out motions are rolled out and the clear one that brings the robot
 // closest to the plan's lookahead point, facing it, is sent.
-class Controller {
+class Controller : public LocalPlanner {
  public:
   Controller(const Costmap& costmap, const ControllerParams& params);
 
-  // A new plan; the last command is kept so that the robot does not stop between goals.
-  void setPlan(const Path& path, double goal_yaw);
-  // Forgets the last command (the robot is known to be at rest or at `v`).
-  void resetVelocity(const Twist& current = {}) { last_ = current; }
-  ControlOutput compute(const Pose2D& pose, double dt);
-  // Braking to a stop within the acceleration limits.
-  Twist stop(double dt) {
+  void setPlan(const Path& path, double goal_yaw) override;
+  void resetVelocity(const Twist& current = {}) override { last_ = current; }
+  ControlOutput compute(const Pose2D& pose, double dt) override;
+  Twist stop(double dt) override {
     last_ = limit({0.0, 0.0}, dt);
     return last_;
   }
-  // A turn on the spot at up to `w` within the limits; zero when it would collide.
-  Twist rotate(const Pose2D& pose, double w, double dt);
-  size_t progress() const { return progress_; }
+  Twist rotate(const Pose2D& pose, double w, double dt) override;
+  size_t progress() const override { return progress_; }
+  const Twist& lastCommand() const override { return last_; }
+  double maxRotationalVelocity() const override { return params_.max_vel_theta; }
+  double simTime() const override { return params_.sim_time; }
   const ControllerParams& params() const { return params_; }
-  const Twist& lastCommand() const { return last_; }
 
  private:
   double updateProgress(const Pose2D& pose);

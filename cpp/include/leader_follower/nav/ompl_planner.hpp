@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "leader_follower/nav/costmap.hpp"
+#include "leader_follower/nav/global_planner.hpp"
 #include "leader_follower/nav/roadmap.hpp"
 
 namespace leader_follower {
@@ -21,32 +22,21 @@ struct PlannerParams {
   double cost_weight = 0.5;         // m of extra length one metre at cost 252 is worth
 };
 
-struct PlanResult {
-  bool ok = false;
-  std::string error;          // why no plan, for the user
-  Path path;                  // start ... goal, evenly spaced
-  double time = 0.0;          // s of wall-clock planning time
-  double length = 0.0;        // m
-  bool from_roadmap = false;  // the roadmap's path was clear (else RRT-Connect planned)
-  // No path, but the static map alone has one: laser obstacles (another robot) block the way,
-  // which may clear again.
-  bool blocked_by_laser = false;
-};
-
 // Global planning with OMPL in R^2 (a differential drive turns in place, so the heading is
 // not planned); states are valid where the centre keeps plan_clearance from the costmap's
 // obstacles. A PRM roadmap of the static map, built once, answers each request; when its
 // path is blocked by laser obstacles, RRT-Connect plans on the live costmap instead. Then
 // shortcutting and B-spline smoothing. See docs/nav.md.
-class OmplPlanner {
+class OmplPlanner : public GlobalPlanner {
  public:
   OmplPlanner(const Costmap& costmap, const PlannerParams& params);
-  ~OmplPlanner();
+  ~OmplPlanner() override;
 
-  PlanResult plan(const Point2D& start, const Point2D& goal);
+  PlanResult plan(const Point2D& start, const Point2D& goal) override;
   // True while every point of the path from index `from` on keeps the centre collision-free
   // and no laser obstacle has come closer to it than plan_clearance.
-  bool pathClear(const Path& path, size_t from) const;
+  bool pathClear(const Path& path, size_t from) const override;
+  std::string describe() const override;
   double clearance() const { return clearance_; }
   const PlannerParams& params() const { return params_; }
   const Roadmap& roadmap() const { return roadmap_; }
