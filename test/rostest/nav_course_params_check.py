@@ -97,13 +97,14 @@ class CourseParamsTest(unittest.TestCase):
         self.assertIn('goal is in an obstacle', text)
         self.assertIn('planner_patience', text)
         self.assertIn(', '.join(behaviours), text)
-        # planner_patience before the first behaviour and after each one, plus a full turn.
-        self.assertGreater(elapsed, (len(behaviours) + 1) * patience + math.pi)
+        # planner_patience before the first behaviour and after each one (the turn of
+        # rotate_recovery ends early where it would collide).
+        self.assertGreater(elapsed, (len(behaviours) + 1) * patience)
         rospy.loginfo('goal in an obstacle aborted after %.1f s of sim time: %s', elapsed, text)
 
     def test_3_a_client_cancelling_and_resending_every_half_second_covers_the_way(self):
         follower = self.follower
-        goal = (6.0, 1.0)
+        goal = (1.5, 1.0)  # behind it: it turns on the spot first
         start = rospy.get_time()
         travelled = follower.travelled
         max_vel_x = rospy.get_param('/follower/move_base/DWAPlannerROS/max_vel_x')
@@ -124,10 +125,10 @@ class CourseParamsTest(unittest.TestCase):
                          follower.client.get_goal_status_text())
         self.assertLess(math.dist(follower.position(), goal), 0.15)
         self.assertGreater(covered, 0.9 * distance)
-        # At speed: the whole way in less than twice the time at max_vel_x.
-        self.assertLess(elapsed, 2.0 * distance / max_vel_x)
+        # At speed: the whole way in less than twice the time at max_vel_x, plus the turn.
+        self.assertLess(elapsed, 2.0 * distance / max_vel_x + 5.0)
         # Cancel stops the robot.
-        follower.client.send_goal(goal_at(4.0, 1.0))
+        follower.client.send_goal(goal_at(3.5, 1.0))
         wait_for(lambda: follower.speed() > 0.05 or follower.done(), 'the follower to move')
         follower.client.cancel_goal()
         wait_for(lambda: follower.speed() < 0.01, 'the follower to stop')
