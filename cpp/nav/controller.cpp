@@ -96,7 +96,10 @@ Twist Controller::escape(const Pose2D& pose, const Point2D& target, double dt) c
       const double cost = std::hypot(local.x, local.y) +
                           0.2 * std::abs(std::atan2(local.y, local.x)) +
                           0.5 * std::max(0.0, params_.slowdown_distance - clearance) +
-                          (candidate.v < 0.0 ? 0.05 : 0.0);
+                          (candidate.v < 0.0 ? 0.05 : 0.0) +
+                          // Reversing the last motion costs more, so that the samples do not
+                          // dither between forward and back while the robot gets out.
+                          (candidate.v * last_.v < 0.0 ? 0.3 : 0.0);
       if (cost < best_cost) best_cost = cost, best = candidate;
     }
   }
