@@ -8,9 +8,8 @@
 namespace leader_follower {
 namespace nav {
 
-PlanResult planWithinTolerance(GlobalPlanner& planner, const Costmap& costmap,
-                               const Point2D& start, const Point2D& goal, double tolerance,
-                               int max_attempts) {
+PlanResult planWithinTolerance(GlobalPlanner& planner, const Costmap& costmap, const Point2D& start,
+                               const Point2D& goal, double tolerance, int max_attempts) {
   PlanResult exact = planner.plan(start, goal);
   if (exact.ok || !(tolerance > 0.0)) return exact;
   const double step = costmap.resolution();

@@ -136,8 +136,8 @@ std::string Navigator::abortText() const {
       return "no valid plan for planner_patience (" + seconds(params_.planner_patience) + ")" +
              after + ": " + trigger_reason_;
     case Trigger::kControlling:
-      return "no valid control for controller_patience (" +
-             seconds(params_.controller_patience) + ")" + after + ": " + trigger_reason_;
+      return "no valid control for controller_patience (" + seconds(params_.controller_patience) +
+             ")" + after + ": " + trigger_reason_;
     case Trigger::kOscillation:
       return "oscillating: less than oscillation_distance in oscillation_timeout (" +
              seconds(params_.oscillation_timeout) + ")" + after;

@@ -138,6 +138,9 @@ class MoveBaseTest(unittest.TestCase):
             self.assertIn(reason, text)
 
     def test_3_a_new_goal_preempts_without_stopping(self):
+        # From test 1's pose again: the recovery turns of test 2 leave the robot facing anywhere.
+        state, text = self.run_goal(goal_at(5.0, 3.0, qz=1.0, qw=1.0))
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.other.send_goal(goal_at(2.0, 2.5))
         wait_for(lambda: self.speed() > 0.12, 'the leader to drive')
         start = rospy.get_time()

@@ -47,10 +47,10 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), params_(readMoveBaseParams(nh, pnh)), tf_listener_(tf_buffer_) {
   for (const std::string& warning : params_.warnings) ROS_WARN("move_base: %s", warning.c_str());
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
-  plan_pub_ =
-      pnh_.advertise<nav_msgs::Path>(pluginNamespace(params_.base_global_planner) + "/plan", 1, true);
-  local_plan_pub_ =
-      pnh_.advertise<nav_msgs::Path>(pluginNamespace(params_.base_local_planner) + "/local_plan", 1);
+  plan_pub_ = pnh_.advertise<nav_msgs::Path>(pluginNamespace(params_.base_global_planner) + "/plan",
+                                             1, true);
+  local_plan_pub_ = pnh_.advertise<nav_msgs::Path>(
+      pluginNamespace(params_.base_local_planner) + "/local_plan", 1);
   costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
   local_costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("local_costmap/costmap", 1);
   goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
@@ -65,7 +65,8 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseRos::onOdom, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseRos::onSimpleGoal, this);
   request_sub_ = nh_.subscribe("cmd_vel_request", 1, &MoveBaseRos::onVelocityRequest, this);
-  clear_costmaps_srv_ = pnh_.advertiseService("clear_costmaps", &MoveBaseRos::onClearCostmaps, this);
+  clear_costmaps_srv_ =
+      pnh_.advertiseService("clear_costmaps", &MoveBaseRos::onClearCostmaps, this);
   service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
   service_spinner_->start();
   control_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.controller_frequency),
@@ -389,8 +390,9 @@ bool MoveBaseRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan:
     std::lock_guard<std::mutex> lock(mutex_);
     if (error.empty() && !navigator_) error = "no map received yet";
     if (error.empty())
-      result = planWithinTolerance(navigator_->planner(), *costmap_, {start.x, start.y},
-                                   {goal.x, goal.y}, std::isfinite(req.tolerance) ? req.tolerance : 0.0);
+      result =
+          planWithinTolerance(navigator_->planner(), *costmap_, {start.x, start.y},
+                              {goal.x, goal.y}, std::isfinite(req.tolerance) ? req.tolerance : 0.0);
   }
   if (error.empty() && !result.ok) error = result.error;
   if (!error.empty()) {
@@ -477,8 +479,10 @@ void MoveBaseRos::onPublishLocalCostmap(const ros::TimerEvent&) {
     msg.info.resolution = r;
     double ox = 0.0, oy = 0.0;
     map.cellToWorld(x0, y0, &ox, &oy);
-    msg.info.origin.position.x = ox - 0.5 * r * std::cos(map.origin_yaw) + 0.5 * r * std::sin(map.origin_yaw);
-    msg.info.origin.position.y = oy - 0.5 * r * std::sin(map.origin_yaw) - 0.5 * r * std::cos(map.origin_yaw);
+    msg.info.origin.position.x =
+        ox - 0.5 * r * std::cos(map.origin_yaw) + 0.5 * r * std::sin(map.origin_yaw);
+    msg.info.origin.position.y =
+        oy - 0.5 * r * std::sin(map.origin_yaw) - 0.5 * r * std::cos(map.origin_yaw);
     msg.info.origin.orientation = yawQuaternion(map.origin_yaw);
     msg.data.assign(static_cast<size_t>(w) * h, -1);
     for (int y = 0; y < h; ++y)

@@ -69,8 +69,8 @@ class MoveBaseRos {
   MoveBaseParams params_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_, costmap_pub_, local_costmap_pub_,
-      goal_pub_, current_goal_pub_;
+  ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_, costmap_pub_, local_costmap_pub_, goal_pub_,
+      current_goal_pub_;
   ros::Subscriber map_sub_, odom_sub_, simple_goal_sub_, request_sub_;
   std::vector<ros::Subscriber> scan_subs_;
   ros::ServiceServer make_plan_srv_, clear_costmaps_srv_;

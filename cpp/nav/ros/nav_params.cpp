@@ -46,8 +46,8 @@ class Reader {
         chosen = key, first = raw;
       } else if (show(raw) != show(first)) {
         warnings_.push_back("~" + key + " = " + show(raw) + " differs from ~" + chosen + " = " +
-                            show(first) + ": one costmap serves planner and controller, " +
-                            chosen + " is used");
+                            show(first) + ": one costmap serves planner and controller, " + chosen +
+                            " is used");
       }
     }
     return chosen;
@@ -221,7 +221,8 @@ Layers readLayers(Reader& r, const std::string& costmap) {
   Layers layers;
   Value plugins;
   if (!r.get(costmap + "/plugins", &plugins)) return layers;
-  if (plugins.getType() != Value::TypeArray) r.fail(costmap + "/plugins", plugins, "must be a list");
+  if (plugins.getType() != Value::TypeArray)
+    r.fail(costmap + "/plugins", plugins, "must be a list");
   for (int i = 0; i < plugins.size(); ++i) {
     Value& p = plugins[i];
     if (p.getType() != Value::TypeStruct || !p.hasMember("name") || !p.hasMember("type"))
@@ -298,7 +299,8 @@ void readCostmaps(Reader& r, MoveBaseParams* p) {
   if (!radius_key.empty() && footprint_key.empty()) {
     Footprint circle;  // costmap_2d makes a 16-gon of the radius
     for (int i = 0; i < 16; ++i)
-      circle.push_back({robot_radius * std::cos(i * M_PI / 8), robot_radius * std::sin(i * M_PI / 8)});
+      circle.push_back(
+          {robot_radius * std::cos(i * M_PI / 8), robot_radius * std::sin(i * M_PI / 8)});
     c.footprint = circle;
   }
   r.nonNegative(r.pick(names(nullptr, "footprint_padding")), &c.footprint_padding);
@@ -334,12 +336,27 @@ void readCostmaps(Reader& r, MoveBaseParams* p) {
 
   for (const std::string& costmap : kCostmaps) {
     const Layers& l = layers[costmap];
-    for (const char* k :
-         {"update_frequency", "static_map", "rolling_window", "map_type", "origin_x", "origin_y",
-          "always_send_full_costmap", "lethal_cost_threshold", "combination_method",
-          "max_obstacle_height", "min_obstacle_height", "z_resolution", "z_voxels",
-          "unknown_threshold", "mark_threshold", "publish_voxel_map", "footprint_clearing_enabled",
-          "trinary_value", "use_maximum", "first_map_only", "subscribe_to_updates"})
+    for (const char* k : {"update_frequency",
+                          "static_map",
+                          "rolling_window",
+                          "map_type",
+                          "origin_x",
+                          "origin_y",
+                          "always_send_full_costmap",
+                          "lethal_cost_threshold",
+                          "combination_method",
+                          "max_obstacle_height",
+                          "min_obstacle_height",
+                          "z_resolution",
+                          "z_voxels",
+                          "unknown_threshold",
+                          "mark_threshold",
+                          "publish_voxel_map",
+                          "footprint_clearing_enabled",
+                          "trinary_value",
+                          "use_maximum",
+                          "first_map_only",
+                          "subscribe_to_updates"})
       r.noEffect(costmap + "/" + k);
     for (const std::string& layer : {l.inflation, l.obstacle, l.stat}) {
       r.noEffect(costmap + "/" + layer + "/enabled");
@@ -424,16 +441,47 @@ void readLocalPlanner(Reader& r, const std::string& ns, ControllerParams* ct) {
       "must be in (0, 1]");
   // DWA's and base_local_planner's scoring weights and options: this controller follows the
   // plan by pure pursuit and samples only to get out of a blocked command.
-  for (const char* name :
-       {"min_vel_trans", "min_trans_vel", "max_vel_y", "min_vel_y", "acc_lim_y", "acc_lim_trans",
-        "vy_samples", "sim_granularity", "angular_sim_granularity", "path_distance_bias",
-        "goal_distance_bias", "occdist_scale", "pdist_scale", "gdist_scale", "forward_point_distance",
-        "stop_time_buffer", "scaling_speed", "max_scaling_factor", "oscillation_reset_dist",
-        "oscillation_reset_angle", "publish_traj_pc", "publish_cost_grid_pc", "global_frame_id",
-        "prune_plan", "meter_scoring", "heading_lookahead", "heading_scoring",
-        "heading_scoring_timestep", "dwa", "simple_attractor", "escape_vel", "escape_reset_dist",
-        "escape_reset_theta", "twirling_scale", "use_dwa", "restore_defaults", "trans_stopped_vel",
-        "theta_stopped_vel", "rot_stopped_vel", "y_vels", "controller_frequency"})
+  for (const char* name : {"min_vel_trans",
+                           "min_trans_vel",
+                           "max_vel_y",
+                           "min_vel_y",
+                           "acc_lim_y",
+                           "acc_lim_trans",
+                           "vy_samples",
+                           "sim_granularity",
+                           "angular_sim_granularity",
+                           "path_distance_bias",
+                           "goal_distance_bias",
+                           "occdist_scale",
+                           "pdist_scale",
+                           "gdist_scale",
+                           "forward_point_distance",
+                           "stop_time_buffer",
+                           "scaling_speed",
+                           "max_scaling_factor",
+                           "oscillation_reset_dist",
+                           "oscillation_reset_angle",
+                           "publish_traj_pc",
+                           "publish_cost_grid_pc",
+                           "global_frame_id",
+                           "prune_plan",
+                           "meter_scoring",
+                           "heading_lookahead",
+                           "heading_scoring",
+                           "heading_scoring_timestep",
+                           "dwa",
+                           "simple_attractor",
+                           "escape_vel",
+                           "escape_reset_dist",
+                           "escape_reset_theta",
+                           "twirling_scale",
+                           "use_dwa",
+                           "restore_defaults",
+                           "trans_stopped_vel",
+                           "theta_stopped_vel",
+                           "rot_stopped_vel",
+                           "y_vels",
+                           "controller_frequency"})
     r.noEffect(k + name);
 }
 
@@ -459,7 +507,8 @@ void readRecoveries(Reader& r, NavigatorParams* n) {
       r.fail("recovery_behaviors", list, error);
     if (pluginNamespace(spec.type) == "ClearCostmapRecovery") {
       r.nonNegative(spec.name + "/reset_distance", &spec.reset_distance);
-      for (const char* k : {"layer_names", "force_updating", "affected_maps", "invert_area_to_clear"})
+      for (const char* k :
+           {"layer_names", "force_updating", "affected_maps", "invert_area_to_clear"})
         r.noEffect(spec.name + "/" + k);
     } else {
       for (const char* k : {"sim_granularity", "frequency", "max_rotational_vel", "acc_lim_th",
@@ -498,8 +547,9 @@ MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHand
   bool shutdown_costmaps = false;
   r.flag("shutdown_costmaps", &shutdown_costmaps);
   if (shutdown_costmaps)
-    r.warn("~shutdown_costmaps: true is not honoured: the costmap stays live while idle, "
-           "for the cmd_vel_request check");
+    r.warn(
+        "~shutdown_costmaps: true is not honoured: the costmap stays live while idle, "
+        "for the cmd_vel_request check");
   for (const char* k : {"make_plan_clear_costmap", "make_plan_add_unreachable_goal",
                         "restore_defaults", "aggressive_reset_dist"})
     r.noEffect(k);

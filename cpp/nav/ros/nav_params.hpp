@@ -20,8 +20,8 @@ struct MoveBaseParams {
   std::string global_frame = "map";
   std::string robot_base_frame;  // default: <namespace>_tf/base_footprint
   std::string map_topic = "/map";
-  std::vector<std::string> scan_topics;  // the LaserScan observation sources
-  double controller_frequency = 10.0;    // Hz of sim time
+  std::vector<std::string> scan_topics;   // the LaserScan observation sources
+  double controller_frequency = 10.0;     // Hz of sim time
   double global_publish_frequency = 1.0;  // Hz of sim time
   double local_publish_frequency = 1.0;   // Hz of sim time; 0: not published
   double local_width = 3.0;               // m, the published local window

@@ -252,8 +252,9 @@ TEST_F(StateMachineTest, ControllerPatienceThenEachRecoveryThenAbort) {
   }
   EXPECT_EQ(step.state, NavState::kAborted);
   EXPECT_NE(step.text.find("controller_patience"), std::string::npos) << step.text;
-  EXPECT_NE(step.text.find("conservative_reset, rotate_recovery, aggressive_reset, rotate_recovery"),
-            std::string::npos)
+  EXPECT_NE(
+      step.text.find("conservative_reset, rotate_recovery, aggressive_reset, rotate_recovery"),
+      std::string::npos)
       << step.text;
   ASSERT_GE(texts.size(), 4u);
   EXPECT_NE(texts[1].find("rotate_recovery"), std::string::npos);
