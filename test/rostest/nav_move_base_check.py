@@ -138,6 +138,9 @@ class MoveBaseTest(unittest.TestCase):
             self.assertIn(reason, text)
 
     def test_3_a_new_goal_preempts_without_stopping(self):
+        # From test 1's pose again: the recovery turns of test 2 leave the robot facing anywhere.
+        state, text = self.run_goal(goal_at(5.0, 3.0, qz=1.0, qw=1.0))
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.other.send_goal(goal_at(2.0, 2.5))
         wait_for(lambda: self.speed() > 0.12, 'the leader to drive')
         start = rospy.get_time()
@@ -197,7 +200,7 @@ class MoveBaseTest(unittest.TestCase):
         contacts = len(self.contacts)
         state, text = self.run_goal(goal_at(4.2, 1.0), limit=150.0)
         self.assertEqual(state, GoalStatus.ABORTED)
-        self.assertIn('stuck after recovery', text)
+        self.assertIn('even after the recovery behaviours', text)
         self.assertEqual(self.contacts[contacts:], [])  # it never drove into the follower
 
     def test_7_costmap_for_rviz(self):
