@@ -56,3 +56,10 @@ leader: leader               # the robot that carries the marker
 marker_height: 0.30          # where the marker sits on the leader's base_footprint
 marker_front_x: -0.04        #   (must match spawn_marker_on_robot)
 marker_back_x: -0.05
+goal_timeout: 60.0           # (s, sim time) a move_base goal still active after this long is
+                             #   cancelled and counts as failed (the machine sends another or
+                             #   changes mode); 0: no limit
+silence_timeout: 5.0         # (s, sim time) no status listing the goal and no feedback from
+                             #   move_base for this long: the same; 0: no limit
+exit_when_stopped: true      # exit once stopped; false (follower.launch with respawn): stay up
+                             #   stopped, as a respawning launch would start it again

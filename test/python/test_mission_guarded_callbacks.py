@@ -1,5 +1,7 @@
 """A callback that raises stops its node with the traceback (and then exit status 1)
 instead of dying alone in its thread and leaving the node up and frozen."""
+import threading
+
 import rospy
 
 from leader_follower.nodes import common
@@ -39,3 +41,31 @@ def test_the_node_exits_with_status_1_after_a_failed_callback(monkeypatch):
     assert common.run('follower', Node) == 1
     monkeypatch.setattr(common, '_failures', [])
     assert common.run('follower', Node) == 0
+
+
+def test_a_node_whose_timer_thread_ended_stops_with_status_1(monkeypatch):
+    logged, shutdowns = [], []
+    monkeypatch.setattr(rospy, 'logfatal', lambda text, *args: logged.append(text % args))
+    monkeypatch.setattr(rospy, 'signal_shutdown', shutdowns.append)
+    monkeypatch.setattr(rospy, 'is_shutdown', lambda: bool(shutdowns))
+    monkeypatch.setattr(common, '_failures', [])
+    timer = threading.Thread(target=lambda: None)
+    timer.start()
+    timer.join()
+    assert common.spin_watching(timer, 'follower', period=0.01) == 1
+    assert logged == ['follower: its timer thread ended; stopping the node']
+    assert shutdowns and common._failures
+
+
+def test_spin_watching_returns_0_at_shutdown_with_its_timer_alive(monkeypatch):
+    checks = []
+    monkeypatch.setattr(rospy, 'is_shutdown', lambda: len(checks) > 3)
+    monkeypatch.setattr(common.time, 'sleep', checks.append)
+    stop = threading.Event()
+    timer = threading.Thread(target=stop.wait)
+    timer.start()
+    try:
+        assert common.spin_watching(timer, 'follower', period=0.01) == 0
+    finally:
+        stop.set()
+        timer.join()

@@ -2,6 +2,7 @@
 nodes."""
 import functools
 import sys
+import time
 import traceback
 from dataclasses import fields
 
@@ -56,6 +57,20 @@ def guarded(callback, where):
             rospy.signal_shutdown('%s: a callback raised' % where)
             return None
     return call
+
+
+def spin_watching(thread, where, period=0.5):
+    """rospy.spin() that also ends the node when `thread` (its timer) has ended while the
+    node is up (Python prints the thread's traceback): up without its timer, the node would
+    be frozen. Returns the exit status: 1 then, 0 after a shutdown. `period`: s, wall."""
+    while not rospy.is_shutdown():
+        if not thread.is_alive() and not rospy.is_shutdown():
+            _failures.append('%s: its timer thread ended' % where)
+            rospy.logfatal('%s: its timer thread ended; stopping the node', where)
+            rospy.signal_shutdown('%s: its timer thread ended' % where)
+            return 1
+        time.sleep(period)
+    return 0
 
 
 def run(name, node_class, anonymous=False):

@@ -1,12 +1,15 @@
 """follower: follows the leader's marker with move_base goals (following.machine does the
 logic); its own velocity commands (search turns, facing the leader, backing off) go to
-~cmd_vel_topic, relative to the robot's namespace /<~robot>/ unless absolute."""
+~cmd_vel_topic, relative to the robot's namespace /<~robot>/ unless absolute. A goal that
+stays active too long, or that move_base stops reporting on, is cancelled and counts as
+failed (goal_watchdog). An exception in any callback ends the node with its traceback and
+exit status 1 (common.guarded), so that a launch with respawn starts it again."""
 import time
 
 import actionlib
 import rospy
 import tf2_ros
-from actionlib_msgs.msg import GoalStatus
+from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from geometry_msgs.msg import Twist
 from sensor_msgs.msg import LaserScan
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
@@ -17,11 +20,13 @@ from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED,
                                              CancelGoal, Exit, FollowerParams, Inputs,
                                              ModeChange, Note, SendGoal, Velocity)
+from leader_follower.goal_watchdog import GoalWatchdog
 from leader_follower.leader_goal import parse_leader_goal
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FollowerMode, MissionState
 from leader_follower.nodes import lockstep
-from leader_follower.nodes.common import dataclass_params, guarded, main_exit, private
+from leader_follower.nodes.common import (dataclass_params, guarded, main_exit, private,
+                                          spin_watching)
 from leader_follower.transforms import quaternion_from_yaw
 
 HEADING_SOURCES = ('marker', 'tf')
@@ -43,6 +48,9 @@ class FollowerNode:
         self.leader_frame = private('leader_frame', 'leader_tf/base_link', where)
         self.rate = private('rate', 10.0, where)
         self.server_timeout = private('server_timeout', 30.0, where)
+        self.watchdog = GoalWatchdog(private('goal_timeout', 60.0, where),
+                                     private('silence_timeout', 5.0, where))
+        self.exit_when_stopped = private('exit_when_stopped', True, where)
         action = private('move_base_action', '/follower/move_base', where)
         self.layout = course_layout(
             robot=private('leader', 'leader', where),
@@ -78,10 +86,13 @@ class FollowerNode:
                                     queue_size=1)
         self.handle = None
         self.reported = None          # the failed goal handle already logged
+        self.abandoned = None         # the goal handle the watchdog gave up (counts as failed)
         self.leader = None
         self.detection_stamp = None
         self.bad_goal_value = None
         self.machine = None
+        rospy.Subscriber(action + '/status', GoalStatusArray, guarded(self.on_status, where),
+                         queue_size=1)
 
     def run(self):
         while not rospy.is_shutdown() and rospy.get_time() == 0:
@@ -91,12 +102,35 @@ class FollowerNode:
         self.machine = FollowerMachine(self.params, rospy.get_time())
         self.publish_mode(self.machine.mode, self.machine.reason)
         rospy.loginfo('follower: mode %s: %s', self.machine.mode, self.machine.reason)
-        self.lockstep.timer(1.0 / self.rate, guarded(self.tick, 'follower'))
-        rospy.spin()
-        return 0
+        timer = self.lockstep.timer(1.0 / self.rate, guarded(self.tick, 'follower'))
+        return spin_watching(timer, 'follower')
 
     def on_mission_state(self, state):
         self.mission_ended = state.ended
+
+    def goal_id(self):
+        handle = self.handle
+        return None if handle is None else handle.comm_state_machine.action_goal.goal_id.id
+
+    def on_status(self, msg):
+        goal_id = self.goal_id()
+        if goal_id is not None and any(s.goal_id.id == goal_id for s in msg.status_list):
+            self.watchdog.heard(rospy.get_time())
+
+    def on_goal_news(self, handle, _feedback=None):
+        current = self.handle
+        if current is not None and handle.comm_state_machine is current.comm_state_machine:
+            self.watchdog.heard(rospy.get_time())
+
+    def check_goal(self):
+        """Gives up the current goal when the watchdog says so: cancelled, logged, and
+        reported to the state machine as failed (it sends another or changes mode)."""
+        reason = self.watchdog.check(rospy.get_time())
+        if reason is None or self.handle is None:
+            return
+        rospy.logwarn('follower: cancelling the move_base goal: %s', reason)
+        self.handle.cancel()
+        self.abandoned = self.handle
 
     def on_scan(self, scan):
         mount = self.lookup(self.base_frame, scan.header.frame_id)
@@ -147,8 +181,11 @@ class FollowerNode:
     def nav_status(self):
         if self.handle is None:
             return NAV_IDLE
+        if self.handle is self.abandoned:
+            return NAV_FAILED
         if self.handle.get_comm_state() != actionlib.CommState.DONE:
             return NAV_ACTIVE
+        self.watchdog.ended()
         succeeded = self.handle.get_goal_status() == GoalStatus.SUCCEEDED
         if not succeeded and self.handle is not self.reported:
             self.reported = self.handle
@@ -160,6 +197,7 @@ class FollowerNode:
         if rospy.is_shutdown():
             return
         self.observe_leader()
+        self.check_goal()
         base = self.lookup(self.map_frame, self.base_frame)
         follower = geo.pose2d_from_transform(*transform_parts(base)) if base else None
         inputs = Inputs(rospy.get_time(), follower, self.leader, self.detection_stamp,
@@ -173,10 +211,11 @@ class FollowerNode:
             self.send_goal(command.pose)
             rospy.logdebug('follower: goal (%.2f, %.2f, %.2f): %s', *command.pose, command.reason)
         elif isinstance(command, CancelGoal):
-            if self.handle is not None and \
+            if self.handle is not None and self.handle is not self.abandoned and \
                     self.handle.get_comm_state() != actionlib.CommState.DONE:
                 self.handle.cancel()
             self.handle = None
+            self.watchdog.ended()
         elif isinstance(command, Velocity):
             twist = Twist()
             twist.linear.x, twist.angular.z = command.linear, command.angular
@@ -190,6 +229,10 @@ class FollowerNode:
             rospy.loginfo('follower: %s', command.text)
         elif isinstance(command, Exit):
             rospy.loginfo(command.message)
+            if not self.exit_when_stopped:
+                rospy.loginfo('follower: staying up, stopped (~exit_when_stopped false: a '
+                              'launch that respawns the node would start it again)')
+                return
             # a moment (sim time) for the latched 'stopped' mode to reach its subscribers
             rospy.Timer(rospy.Duration(1.0), lambda _: rospy.signal_shutdown(command.message),
                         oneshot=True)
@@ -201,7 +244,10 @@ class FollowerNode:
         goal.target_pose.pose.position.x, goal.target_pose.pose.position.y = pose.x, pose.y
         o = goal.target_pose.pose.orientation
         o.x, o.y, o.z, o.w = quaternion_from_yaw(pose.yaw)
-        self.handle = self.client.send_goal(goal)
+        self.handle = self.client.send_goal(
+            goal, transition_cb=guarded(self.on_goal_news, 'follower'),
+            feedback_cb=guarded(self.on_goal_news, 'follower'))
+        self.watchdog.sent(rospy.get_time())
 
     def publish_mode(self, mode, reason):
         msg = FollowerMode(mode=mode, reason=reason)
