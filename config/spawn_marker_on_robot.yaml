@@ -11,3 +11,5 @@ front_x: -0.04               # (m) front face (yaw 0) position along the robot's
 back_x: -0.05                # (m) back face (yaw pi)
 service: /world/attach_object
 service_timeout: 30.0        # (s, wall time) wait for the service, then fail with a message
+stay_up: true                # stay up once attached (a respawning launch would start it again);
+                             #   false: exit 0 once attached

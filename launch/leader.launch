@@ -8,10 +8,12 @@
   <!-- A leader that dies is started again and resumes its tour at the room it was driving
        to (its progress is kept in /leader/tour_progress; delete it to start over). -->
   <arg name="respawn" default="true"/>
+  <!-- The marker spawner stays up once the plates are attached and is started again when it
+       dies; a new one keeps plates that are already attached (no duplicate, no gap). -->
   <param name="/use_sim_time" value="true"/>
 
   <node if="$(arg spawn_marker)" pkg="leader_follower" type="spawn_marker_on_robot"
-        name="spawn_marker" output="screen">
+        name="spawn_marker" output="screen" respawn="$(arg respawn)" respawn_delay="1.0">
     <rosparam command="load" file="$(find leader_follower)/config/spawn_marker_on_robot.yaml"/>
     <param name="robot" value="leader"/>
   </node>

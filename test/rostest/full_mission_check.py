@@ -90,7 +90,8 @@ class TestFullMission(unittest.TestCase):
                     '/fiducial_broadcaster', '/evaluator'}
         self.assertFalse(expected - self.nodes_at_end, 'nodes that died during the run')
         self.assertEqual(self.modes[-1].mode, 'stopped')
-        self.assertNotIn('/follower', self.nodes_at_end, 'the follower exits when it stops')
+        # mission.launch respawns the follower, so it stays up once stopped
+        self.assertIn('/follower', self.nodes_at_end, 'the follower stays up, stopped')
 
     def test_loss_of_sight_recovered(self):
         if not self.blackout:

@@ -1,9 +1,13 @@
-"""spawn_marker_on_robot: attaches the two ArUco plates to a robot via /world/attach_object."""
+"""spawn_marker_on_robot: attaches the two ArUco plates to a robot via /world/attach_object,
+then stays up (~stay_up) so that a launch that respawns it does not start it again. A new
+instance (after a crash) keeps the plates it finds attached: /world/attach_object refuses
+a name already attached, and a plate of that name in /world/state with the same parent
+frame counts as done, so the marker is never doubled nor taken off."""
 import rospy
 from geometry_msgs.msg import Pose
 
 from leader_follower.marker_layout import course_layout
-from leader_follower.msg import MarkerPlate
+from leader_follower.msg import MarkerPlate, WorldState
 from leader_follower.nodes.common import main_exit, private
 from leader_follower.srv import AttachObject
 
@@ -34,6 +38,7 @@ class SpawnMarkerNode:
             back_x=private('back_x', -0.05, where))
         self.service = private('service', '/world/attach_object', where)
         self.timeout = private('service_timeout', 30.0, where)
+        self.stay_up = private('stay_up', True, where)
 
     def run(self):
         try:
@@ -50,6 +55,10 @@ class SpawnMarkerNode:
                 rospy.logfatal('spawn_marker_on_robot: %s failed for %s: %s', self.service,
                                face.name, error)
                 return 1
+            if not answer.success and self.attached_before(face.name):
+                rospy.loginfo('spawn_marker_on_robot: %s is attached to %s already; kept',
+                              face.name, self.layout.parent_frame)
+                continue
             if not answer.success:
                 rospy.logfatal('spawn_marker_on_robot: %s refused %s: %s', self.service,
                                face.name, answer.message)
@@ -58,7 +67,19 @@ class SpawnMarkerNode:
                           '(DICT %d id %d, %.3f m, white border %.3f m)', face.name,
                           self.layout.parent_frame, face.x, face.yaw, self.layout.dictionary,
                           self.layout.marker_id, self.layout.size, self.layout.border)
+        if self.stay_up:
+            rospy.spin()
         return 0
+
+    def attached_before(self, name):
+        """True when /world/state shows a plate `name` on this layout's parent frame."""
+        try:
+            state = rospy.wait_for_message('/world/state', WorldState, timeout=self.timeout)
+        except rospy.ROSException:
+            return False
+        parent = self.layout.parent_frame.lstrip('/')
+        return any(p.name == name and p.parent_frame.lstrip('/') == parent
+                   for p in state.plates)
 
 
 def main():
