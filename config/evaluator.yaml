@@ -59,6 +59,11 @@ respawn_grace: 15.0
 # lockstep_startup_timeout, the simulator's wait for the nodes to join at the start).
 stall_timeout: 90.0
 
+# A robot's ground truth that jumps farther than this (plus 1 m/s x the time between two
+# samples) was moved by /world/reset or /world/set_robot_pose: the run ends with outcome
+# error naming the jump (it is not a mission that can be judged), m. Default 0.5.
+teleport_distance: 0.5
+
 # Folder for metrics.json and summary.txt (created if missing; relative to the node's
 # working directory, which roslaunch sets to ROS_HOME). Default ".".
 output_dir: .

@@ -28,10 +28,12 @@ class EvaluatorConfig:
     startup_timeout: float = 60.0
     respawn_grace: float = 15.0
     stall_timeout: float = 90.0
+    teleport_distance: float = 0.5
 
 
 _POSITIVE = ('loss_timeout', 'room_tolerance', 'sample_period', 'time_limit',
-             'final_distance_limit', 'startup_timeout', 'respawn_grace', 'stall_timeout')
+             'final_distance_limit', 'startup_timeout', 'respawn_grace', 'stall_timeout',
+             'teleport_distance')
 _NON_NEGATIVE = ('moving_speed', 'contact_merge', 'settle_time')
 
 

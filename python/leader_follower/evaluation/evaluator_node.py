@@ -25,6 +25,7 @@ from leader_follower.evaluation.outcome import judge
 from leader_follower.evaluation.runlog import RunLog
 from leader_follower.evaluation.summary import format_table, summary_rows, write_atomic, \
     write_json
+from leader_follower.evaluation.teleport import TeleportCheck
 from leader_follower.msg import ContactEvent, FiducialTransformArray, FollowerMode, \
     MissionState
 from leader_follower.nodes import lockstep
@@ -64,6 +65,7 @@ class EvaluatorNode:
             rospy.Subscriber('/fiducial_transforms', FiducialTransformArray,
                              self._on_fiducials, queue_size=50),
         ]
+        self.teleports = TeleportCheck(config.teleport_distance)
         self.estimates = EstimateSampler({'leader': leader, 'follower': follower})
         self.timer = lockstep.Participant().timer(TICK, self._on_tick)
         self.nodes = NodeWatch(config.watch_nodes, config.startup_timeout,
@@ -103,10 +105,12 @@ class EvaluatorNode:
         return stamp if stamp > 0.0 else rospy.get_time()
 
     def _on_pose(self, msg, robot):
-        p = msg.pose.pose
+        p, t = msg.pose.pose, self._stamp(msg.header)
         with self.lock:
-            self.log.add_pose(robot, self._stamp(msg.header), p.position.x, p.position.y,
-                              _yaw(p.orientation))
+            self.log.add_pose(robot, t, p.position.x, p.position.y, _yaw(p.orientation))
+            jump = self.teleports.update(robot, t, p.position.x, p.position.y)
+        if jump is not None and self.exit_status is None:
+            self.finish(end_condition.ERROR, t, [jump])
 
     def _on_contact(self, msg):
         with self.lock:
