@@ -19,6 +19,8 @@
   <arg name="seed" default="0"/>
   <arg name="record" default="true"/>
   <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/leader_follower"/>
+  <!-- the bag's path; its folder must exist (rosbag does not create it) -->
+  <arg name="bag" default="$(arg output_dir)/mission.bag"/>
   <arg name="time_limit" default="900.0"/>     <!-- s, sim time -->
   <arg name="camera_width" default="640"/>
   <arg name="camera_height" default="480"/>
@@ -105,7 +107,7 @@
   </node>
 
   <include if="$(arg record)" file="$(find leader_follower)/launch/record.launch">
-    <arg name="bag" value="$(arg output_dir)/mission.bag"/>
+    <arg name="bag" value="$(arg bag)"/>
     <arg name="camera_rate" value="$(arg bag_camera_rate)"/>
   </include>
 </launch>
