@@ -5,13 +5,59 @@
 #include "leader_follower/core/config_error.hpp"
 #include "leader_follower/core/geometry.hpp"
 #include "leader_follower/core/occupancy_map.hpp"
+#include "leader_follower/world/course_marker.hpp"
+#include "leader_follower/world/waffle.hpp"
 
 namespace py = pybind11;
 namespace lf = leader_follower;
+namespace lw = leader_follower::world;
+
+namespace {
+
+// The robot model (world/waffle.hpp) as module attributes, for the Python side.
+void defineWaffle(py::module_ m) {
+  namespace w = lw::waffle;
+  m.doc() = "The TurtleBot3 Waffle: geometry, limits and sensor mountings (SI units).";
+  py::list footprint;
+  for (const auto& p : w::kFootprint) footprint.append(py::make_tuple(p[0], p[1]));
+  m.attr("footprint") = py::tuple(footprint);
+  m.attr("rear_x") = w::kRearX;
+  m.attr("front_x") = w::kFrontX;
+  m.attr("half_width") = w::kHalfWidth;
+  m.attr("wheel_separation") = w::kWheelSeparation;
+  m.attr("wheel_radius") = w::kWheelRadius;
+  m.attr("max_linear_speed") = w::kMaxLinearSpeed;
+  m.attr("max_angular_speed") = w::kMaxAngularSpeed;
+  m.attr("laser_in_base") = py::make_tuple(w::kLaserX, w::kLaserY, w::kBaseLinkZ + w::kLaserZ);
+  m.attr("camera_in_base") = py::make_tuple(w::kCameraX, w::kCameraY, w::kBaseLinkZ + w::kCameraZ);
+  m.attr("camera_hfov") = w::kCameraHfov;
+  m.attr("camera_width") = w::kCameraWidth;
+  m.attr("camera_height") = w::kCameraHeight;
+  m.attr("camera_rate") = w::kCameraRate;
+}
+
+// The course marker (world/course_marker.hpp).
+void defineCourseMarker(py::module_ m) {
+  namespace c = lw::course_marker;
+  m.doc() = "The course's ArUco marker on the leader (m, OpenCV dictionary number).";
+  m.attr("dictionary") = c::kDictionary;
+  m.attr("marker_id") = c::kMarkerId;
+  m.attr("size") = c::kSize;
+  m.attr("modules") = c::kModules;
+  m.attr("border_modules") = c::kBorderModules;
+  m.attr("border") = c::kBorder;
+  m.attr("height") = c::kHeight;
+  m.attr("front_x") = c::kFrontX;
+  m.attr("back_x") = c::kBackX;
+}
+
+}  // namespace
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "ROS-free core of leader_follower: maps and geometry.";
+  m.doc() = "ROS-free core of leader_follower: maps, geometry and the robot model.";
   py::register_exception<lf::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  defineWaffle(m.def_submodule("waffle"));
+  defineCourseMarker(m.def_submodule("course_marker"));
 
   py::class_<lf::OccupancyMap>(m, "OccupancyMap")
       .def_readonly("width", &lf::OccupancyMap::width)

@@ -6,10 +6,13 @@
 
 #include "leader_follower/vision/detector.hpp"
 #include "leader_follower/vision/renderer.hpp"
+#include "leader_follower/world/course_marker.hpp"
+#include "leader_follower/world/waffle.hpp"
 
 namespace py = pybind11;
 namespace lf = leader_follower;
 namespace lv = leader_follower::vision;
+namespace lw = leader_follower::world;
 
 namespace {
 
@@ -91,7 +94,7 @@ PYBIND11_MODULE(_vision, m) {
 
   py::class_<lv::PinholeCamera>(m, "PinholeCamera")
       .def_static("from_hfov", &lv::PinholeCamera::fromHorizontalFov, py::arg("width"),
-                  py::arg("height"), py::arg("hfov") = 1.3439)
+                  py::arg("height"), py::arg("hfov") = lw::waffle::kCameraHfov)
       .def_readwrite("width", &lv::PinholeCamera::width)
       .def_readwrite("height", &lv::PinholeCamera::height)
       .def_readwrite("fx", &lv::PinholeCamera::fx)
@@ -105,8 +108,11 @@ PYBIND11_MODULE(_vision, m) {
                        int marker_id, double size, double border) {
              return lv::MarkerPlate{robot, isometry(offset), dictionary, marker_id, size, border};
            }),
-           py::arg("robot"), py::arg("offset"), py::arg("dictionary") = 0, py::arg("marker_id") = 0,
-           py::arg("size") = 0.15, py::arg("border") = 0.03)
+           py::arg("robot"), py::arg("offset"),
+           py::arg("dictionary") = lw::course_marker::kDictionary,
+           py::arg("marker_id") = lw::course_marker::kMarkerId,
+           py::arg("size") = lw::course_marker::kSize,
+           py::arg("border") = lw::course_marker::kBorder)
       .def_readwrite("robot", &lv::MarkerPlate::robot)
       .def_readwrite("marker_id", &lv::MarkerPlate::marker_id)
       .def_readwrite("size", &lv::MarkerPlate::size)
@@ -204,9 +210,10 @@ PYBIND11_MODULE(_vision, m) {
       .def_readonly("ambiguous", &lv::FiducialDetection::ambiguous);
 
   py::class_<lv::FiducialDetector>(m, "Detector")
-      .def(py::init(&makeDetector), py::arg("dictionary") = 0, py::arg("fiducial_len") = 0.15,
-           py::arg("ignore_fiducials") = "", py::arg("fiducial_len_override") = "",
-           py::arg("do_pose_estimation") = true, py::arg("track_regions") = true)
+      .def(py::init(&makeDetector), py::arg("dictionary") = lw::course_marker::kDictionary,
+           py::arg("fiducial_len") = lw::course_marker::kSize, py::arg("ignore_fiducials") = "",
+           py::arg("fiducial_len_override") = "", py::arg("do_pose_estimation") = true,
+           py::arg("track_regions") = true)
       .def(
           "detect",
           [](lv::FiducialDetector& d,

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "leader_follower/vision/renderer.hpp"
+#include "leader_follower/world/waffle.hpp"
 #include "marker_texture.hpp"
 #include "renderer_columns.hpp"
 
@@ -9,8 +10,9 @@ namespace leader_follower {
 namespace vision {
 namespace {
 
-// The Waffle's footprint in base_footprint (docs/architecture.md).
-constexpr double kBodyMinX = -0.205, kBodyMaxX = 0.077, kBodyHalfWidth = 0.145;
+namespace waffle = world::waffle;
+constexpr double kBodyMinX = waffle::kRearX, kBodyMaxX = waffle::kFrontX;
+constexpr double kBodyHalfWidth = waffle::kHalfWidth;
 constexpr double kNear = 0.02;  // m: plates closer than this to the image plane are skipped
 constexpr uint8_t kBlack = 20, kWhite = 235, kPlateBack = 190;
 

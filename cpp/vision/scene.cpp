@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "leader_follower/world/waffle.hpp"
+
 namespace leader_follower {
 namespace vision {
 
@@ -14,7 +16,7 @@ bool robotOfFrame(const std::string& frame, std::string* robot, double* z_offset
   if (child == "base_footprint") {
     *z_offset = 0.0;
   } else if (child == "base_link") {
-    *z_offset = 0.010;
+    *z_offset = world::waffle::kBaseLinkZ;
   } else {
     return false;
   }
@@ -24,7 +26,8 @@ bool robotOfFrame(const std::string& frame, std::string* robot, double* z_offset
 
 Eigen::Isometry3d waffleCameraMount() {
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
-  mount.translation() = Eigen::Vector3d(0.069, -0.047, 0.010 + 0.107);
+  using namespace world::waffle;
+  mount.translation() = Eigen::Vector3d(kCameraX, kCameraY, kBaseLinkZ + kCameraZ);
   mount.linear() = (Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()) *
                     Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()))
                        .toRotationMatrix();

@@ -139,7 +139,7 @@ void World::Impl::addRobot(const RobotConfig& config_robot, size_t index) {
   const b2PolygonShape shape = footprintShape();
   b2FixtureDef fixture;
   fixture.shape = &shape;
-  fixture.density = static_cast<float>(waffle::kMass / (0.282 * 0.290));
+  fixture.density = static_cast<float>(waffle::kMass / waffle::kFootprintArea);
   fixture.friction = 0.3f;
   robot.body->CreateFixture(&fixture);
   // A differential drive turns about its wheel axle (base_footprint), not the footprint's

@@ -55,8 +55,8 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
 
   static DetectorConfig readConfig(const ros::NodeHandle& pnh) {
     DetectorConfig config;
-    config.dictionary = pnh.param("dictionary", 7);
-    config.fiducial_len = pnh.param("fiducial_len", 0.14);
+    config.dictionary = pnh.param("dictionary", config.dictionary);
+    config.fiducial_len = pnh.param("fiducial_len", config.fiducial_len);
     config.do_pose_estimation = pnh.param("do_pose_estimation", true);
     config.track_regions = pnh.param("track_regions", true);
     const std::string ignore = pnh.param<std::string>("ignore_fiducials", "");

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "leader_follower/world/waffle.hpp"
+
 namespace leader_follower {
 namespace vision {
 namespace {
@@ -90,9 +92,12 @@ CameraParameters readCameraParameters(const ros::NodeHandle& pnh) {
   const Reader r(pnh);
   CameraParameters p;
   p.world_file = r.text("world_file");
-  const int width = r.integer("width", 640, 16, 8192), height = r.integer("height", 480, 16, 8192);
-  p.camera = PinholeCamera::fromHorizontalFov(width, height, r.number("hfov", 1.3439, 0.1, 3.0));
-  p.timing.rate = r.number("rate", 30.0, 0.1, 1000.0);
+  namespace waffle = world::waffle;
+  const int width = r.integer("width", waffle::kCameraWidth, 16, 8192);
+  const int height = r.integer("height", waffle::kCameraHeight, 16, 8192);
+  p.camera = PinholeCamera::fromHorizontalFov(width, height,
+                                              r.number("hfov", waffle::kCameraHfov, 0.1, 3.0));
+  p.timing.rate = r.number("rate", waffle::kCameraRate, 0.1, 1000.0);
   p.effects_on = r.flag("effects", true);
   const int seed = r.integer("seed", 0, 0, 1 << 30);
   // Read every key either way, so a bad value is reported even with the effects off.

@@ -9,14 +9,16 @@
 #include <vector>
 
 #include "leader_follower/vision/camera_model.hpp"
+#include "leader_follower/world/course_marker.hpp"
 
 namespace leader_follower {
 namespace vision {
 
-// aruco_detect's parameters (same names and meaning) plus the search strategy.
+// aruco_detect's parameters (same names and meaning) plus the search strategy; dictionary and
+// fiducial_len default to the course marker's.
 struct DetectorConfig {
-  int dictionary = 0;          // OpenCV's predefined dictionary number
-  double fiducial_len = 0.15;  // m, side of the black square
+  int dictionary = world::course_marker::kDictionary;  // OpenCV's predefined dictionary number
+  double fiducial_len = world::course_marker::kSize;   // m, side of the black square
   std::set<int> ignore_fiducials;
   std::map<int, double> fiducial_len_override;  // id -> m
   bool do_pose_estimation = true;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "leader_follower/world/course_marker.hpp"
+
 namespace leader_follower {
 namespace vision {
 
@@ -17,10 +19,10 @@ struct RobotBody {
 struct MarkerPlate {
   std::string robot;
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // plate in base_footprint
-  int dictionary = 0;
-  int marker_id = 0;
-  double size = 0.15;    // m, side of the black square
-  double border = 0.03;  // m, white border around it
+  int dictionary = world::course_marker::kDictionary;
+  int marker_id = world::course_marker::kMarkerId;
+  double size = world::course_marker::kSize;      // m, side of the black square
+  double border = world::course_marker::kBorder;  // m, white border around it
 };
 
 struct Scene {
@@ -32,7 +34,7 @@ struct Scene {
 // allowed) into the robot name and the frame's height above base_footprint. False otherwise.
 bool robotOfFrame(const std::string& frame, std::string* robot, double* z_offset);
 
-// The Waffle's static base_footprint -> camera_rgb_optical_frame (docs/architecture.md).
+// The Waffle's static base_footprint -> camera_rgb_optical_frame (world/waffle.hpp).
 Eigen::Isometry3d waffleCameraMount();
 
 // A plate pose in its parent as the architecture describes a face: centre (x, y, z), looking

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "leader_follower/core/geometry.hpp"
+#include "leader_follower/world/waffle.hpp"
 
 namespace leader_follower {
 namespace world {
@@ -24,18 +25,18 @@ struct LaserConfig {
 // Information for the camera component; the simulator only validates it.
 struct CameraConfig {
   bool enabled = false;
-  double hfov = 1.3439;  // rad
-  int width = 640;
-  int height = 480;
-  double rate = 30.0;  // Hz
+  double hfov = waffle::kCameraHfov;  // rad
+  int width = waffle::kCameraWidth;
+  int height = waffle::kCameraHeight;
+  double rate = waffle::kCameraRate;  // Hz
 };
 
 struct RobotLimits {
-  double max_linear_speed = 0.26;         // m/s
-  double max_angular_speed = 1.82;        // rad/s
-  double max_linear_acceleration = 2.5;   // m/s^2, 0 = unlimited
-  double max_angular_acceleration = 3.2;  // rad/s^2, 0 = unlimited
-  double max_wheel_speed = 0.0;           // m/s per wheel, 0 = no wheel clamp
+  double max_linear_speed = waffle::kMaxLinearSpeed;    // m/s
+  double max_angular_speed = waffle::kMaxAngularSpeed;  // rad/s
+  double max_linear_acceleration = 2.5;                 // m/s^2, 0 = unlimited
+  double max_angular_acceleration = 3.2;                // rad/s^2, 0 = unlimited
+  double max_wheel_speed = 0.0;                         // m/s per wheel, 0 = no wheel clamp
 };
 
 // Odometry drift: each robot's odometry scales its translation and rotation by 1 + e, e
