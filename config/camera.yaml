@@ -1,7 +1,8 @@
 # camera (nodelet leader_follower/Camera, node `camera`): renders a robot's RGB camera from
 # /world/state, modelled on the TurtleBot3 Waffle's RealSense R200 colour stream.
 # docs/vision.md gives the source of each value (datasheet, measurement or assumption).
-# world_file, robot, width, height, rate, effects and seed are set by launch/vision.launch.
+# world_file, robot, effects and seed are set by launch/vision.launch (and width, height,
+# rate when its arguments are given).
 # Set per robot by the launch file, not here:
 #   world_file (string, required): world file; its map and `appearance:` section are drawn
 #   robot (string, default: the node's namespace): the robot carrying the camera
@@ -10,10 +11,9 @@
 #   effects (bool, default: true): false gives a clean pinhole camera (no distortion, noise,
 #     blur, vignetting or exposure control) that publishes every frame at once, on time
 #   seed (int, default: 0): seeds the noise, jitter, latency and drops (the world's seed)
-width: 640               # (int, default: 640) px
-height: 480              # (int, default: 480) px
-rate: 30.0               # (double, default: 30.0) Hz of sim time, mean frame rate
-hfov: 1.3439             # (double, default: 1.3439) rad, horizontal field of view
+# width, height (int, px), rate (double, Hz of sim time, mean frame rate) and hfov (double,
+#   rad, horizontal field of view): default the Waffle's R200 (the robot model,
+#   leader_follower._core.waffle); set them here to override.
 # Lens: plumb_bob [k1, k2, p1, p2, k3], applied in the render and published in camera_info D.
 distortion: [-0.08, 0.04, 0.0005, -0.0005, 0.0]  # (list, default: as here)
 blur_sigma: 0.0          # (double, default: 0.0) px, Gaussian blur of optics and demosaicing

@@ -53,6 +53,6 @@ rate: 10.0                   # (Hz, sim time) state machine ticks
 scan_topic: /follower/scan   # laser for the turn/back-off clearance checks; '' disables them
 server_timeout: 30.0         # wait this long for move_base at start (then goals wait)
 leader: leader               # the robot that carries the marker
-marker_height: 0.30          # where the marker sits on the leader's base_footprint
-marker_front_x: -0.04        #   (must match spawn_marker_on_robot)
-marker_back_x: -0.05
+# marker_height, marker_front_x, marker_back_x (m): where the marker sits on the leader's
+#   base_footprint; default the course marker's (leader_follower._core.course_marker), as
+#   spawn_marker_on_robot attaches it. Set them only together with its height/front_x/back_x.

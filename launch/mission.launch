@@ -20,9 +20,10 @@
   <arg name="record" default="true"/>
   <arg name="output_dir" default="$(optenv ROS_HOME /tmp)/leader_follower"/>
   <arg name="time_limit" default="900.0"/>     <!-- s, sim time -->
-  <arg name="camera_width" default="640"/>
-  <arg name="camera_height" default="480"/>
-  <arg name="camera_rate" default="30.0"/>     <!-- Hz, sim time -->
+  <!-- camera_width, _height (px), _rate (Hz, sim time): empty is the Waffle's R200 default -->
+  <arg name="camera_width" default=""/>
+  <arg name="camera_height" default=""/>
+  <arg name="camera_rate" default=""/>
   <!-- the R200's noise, blur, distortion, exposure, latency, jitter and drops (config/camera.yaml) -->
   <arg name="camera_effects" default="true"/>
   <arg name="following_distance" default="0.8"/>

@@ -12,11 +12,13 @@
   <arg name="robot" default="follower"/>
   <arg name="world" default="small_house"/>
   <arg name="world_file" default="$(eval world if world.endswith('.yaml') else find('leader_follower') + '/config/worlds/' + world + '.yaml')"/>
-  <arg name="width" default="640"/>
-  <arg name="height" default="480"/>
-  <arg name="rate" default="30.0"/>
-  <arg name="dictionary" default="0"/>
-  <arg name="fiducial_len" default="0.15"/>
+  <!-- width, height (px), rate (Hz): empty leaves the camera's defaults, the Waffle's R200 -->
+  <arg name="width" default=""/>
+  <arg name="height" default=""/>
+  <arg name="rate" default=""/>
+  <!-- dictionary, fiducial_len: empty leaves the detector's defaults, the course marker's -->
+  <arg name="dictionary" default=""/>
+  <arg name="fiducial_len" default=""/>
   <arg name="publish_images" default="false"/>
   <arg name="effects" default="true"/>
   <arg name="seed" default="0"/>
@@ -30,17 +32,17 @@
       <rosparam command="load" file="$(find leader_follower)/config/camera.yaml"/>
       <param name="world_file" value="$(arg world_file)"/>
       <param name="robot" value="$(arg robot)"/>
-      <param name="width" value="$(arg width)"/>
-      <param name="height" value="$(arg height)"/>
-      <param name="rate" value="$(arg rate)"/>
+      <param if="$(eval width != '')" name="width" value="$(arg width)"/>
+      <param if="$(eval height != '')" name="height" value="$(arg height)"/>
+      <param if="$(eval rate != '')" name="rate" value="$(arg rate)"/>
       <param name="effects" value="$(arg effects)"/>
       <param name="seed" value="$(arg seed)"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="aruco_detect" output="screen" required="$(arg required)"
           args="load leader_follower/ArucoDetect vision_manager">
       <rosparam command="load" file="$(find leader_follower)/config/aruco_detect.yaml"/>
-      <param name="dictionary" value="$(arg dictionary)"/>
-      <param name="fiducial_len" value="$(arg fiducial_len)"/>
+      <param if="$(eval dictionary != '')" name="dictionary" value="$(arg dictionary)"/>
+      <param if="$(eval fiducial_len != '')" name="fiducial_len" value="$(arg fiducial_len)"/>
       <param name="publish_images" value="$(arg publish_images)"/>
       <remap from="/camera" to="/$(arg robot)/camera/rgb/image_raw"/>
       <remap from="/camera_info" to="/$(arg robot)/camera/rgb/camera_info"/>

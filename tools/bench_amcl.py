@@ -19,12 +19,13 @@ import sys
 import time
 
 from leader_follower import _localization, _world
+from leader_follower._core import waffle
 from leader_follower.machine_info import cpu_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD = os.path.join(REPO, 'config', 'worlds', 'small_house.yaml')
 MAP = os.path.join(REPO, 'maps', 'small_house.yaml')
-LASER_IN_BASE = (-0.064, 0.0, 0.0)  # base_footprint -> base_scan of the Waffle (x, y, yaw)
+LASER_IN_BASE = (*waffle.laser_in_base[:2], 0.0)  # base_footprint -> base_scan (x, y, yaw)
 
 
 def record_drive(seconds):
@@ -41,7 +42,8 @@ def record_drive(seconds):
             if ahead < 0.7:
                 world.set_command('leader', 0.0, 1.2 if left > right else -1.2)
             else:
-                world.set_command('leader', 0.26, 0.3 * math.sin(world.time / 7.0))
+                world.set_command('leader', waffle.max_linear_speed,
+                                  0.3 * math.sin(world.time / 7.0))
             samples.append((scan, world.odometry('leader')))
         world.step(1)
     return samples

@@ -27,6 +27,7 @@ import numpy as np
 import yaml
 
 from leader_follower import _vision
+from leader_follower.marker_layout import course_layout
 from leader_follower.machine_info import cpu_model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -85,7 +86,7 @@ def percentile(values, q):
 def bench_render(renderer, plates, size, frames, start, gap, effects=False):
     """Frames per second of render() (its result discarded, as a publisher would hand it on),
     and up to 300 of the frames kept for the detector."""
-    camera = _vision.PinholeCamera.from_hfov(size[0], size[1], 1.3439)
+    camera = _vision.PinholeCamera.from_hfov(size[0], size[1])
     if effects:
         r200(renderer, camera)
     poses = list(scenes(frames, start, gap))
@@ -106,7 +107,7 @@ def bench_render(renderer, plates, size, frames, start, gap, effects=False):
 
 
 def bench_detect(images, camera, track_regions):
-    detector = _vision.Detector(dictionary=0, fiducial_len=0.15, track_regions=track_regions)
+    detector = _vision.Detector(track_regions=track_regions)  # the course marker's
     times, cpu_times, seen = [], [], 0
     for i, image in enumerate(images):
         began, cpu_began = time.perf_counter(), time.thread_time()
@@ -168,9 +169,9 @@ def main():
         return
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     renderer = _vision.Renderer.from_world_file(args.world)
-    plates = [_vision.MarkerPlate('leader', _vision.upright_plate_offset(-0.04, 0, 0.30, 0.0)),
-              _vision.MarkerPlate('leader', _vision.upright_plate_offset(-0.05, 0, 0.30,
-                                                                         math.pi))]
+    plates = [_vision.MarkerPlate('leader', _vision.upright_plate_offset(face.x, face.y, face.z,
+                                                                         face.yaw))
+              for face in course_layout().faces]
     print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
     print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s; '
           'commit %s' % (platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],

@@ -27,13 +27,15 @@ import numpy as np
 import yaml
 
 from leader_follower import _vision
+from leader_follower._core import course_marker, waffle
+from leader_follower.marker_layout import course_layout
 from leader_follower.machine_info import cpu_model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DISTANCES = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0]
 ANGLES = [0, 15, 30, 45, 60, 65, 70, 75]
 ANGLE_DISTANCE = 1.5  # m, where the angles are measured
-MARKER = 0.15
+BACK = course_layout().back  # the plate seen: the back face looks along -x of the leader
 
 
 def empty_room(folder, size_m=16.0, resolution=0.05):
@@ -61,7 +63,9 @@ def camera_config(effects):
     """The camera and the renderer's effects as config/camera.yaml gives them."""
     with open(os.path.join(ROOT, 'config', 'camera.yaml')) as f:
         c = yaml.safe_load(f)
-    camera = _vision.PinholeCamera.from_hfov(c['width'], c['height'], c['hfov'])
+    camera = _vision.PinholeCamera.from_hfov(c.get('width', waffle.camera_width),
+                                             c.get('height', waffle.camera_height),
+                                             c.get('hfov', waffle.camera_hfov))
     if not effects:
         return camera, None, 0.0
     camera.distortion = c['distortion']
@@ -82,8 +86,8 @@ class Bench:
         self.effects = effects
         self.rng = np.random.default_rng(seed)
         self.mount = _vision.waffle_camera_mount()
-        self.plate_offset = _vision.upright_plate_offset(-0.05, 0.0, 0.30, math.pi)  # back
-        self.plates = [_vision.MarkerPlate('leader', self.plate_offset, size=MARKER)]
+        self.plate_offset = _vision.upright_plate_offset(BACK.x, BACK.y, BACK.z, BACK.yaw)
+        self.plates = [_vision.MarkerPlate('leader', self.plate_offset)]
 
     def view(self, distance, angle_deg, lateral):
         follower = planar(0.0, 0.0, 0.0)
@@ -98,7 +102,7 @@ class Bench:
         return [('follower', follower), ('leader', leader)], camera_in_map, truth
 
     def frame(self, robots, camera_in_map):
-        v = self.rng.uniform(0.0, 0.26)
+        v = self.rng.uniform(0.0, waffle.max_linear_speed)
         w = self.rng.uniform(-0.5, 0.5)
         linear, angular = _vision.camera_motion(camera_in_map, camera_in_map[:3, 3] * [1, 1, 0],
                                                 np.array([v, 0.0, 0.0]), np.array([0, 0, w]))
@@ -114,7 +118,7 @@ class Bench:
             robots, camera_in_map, truth = self.view(distance, angle_deg,
                                                      self.rng.uniform(-0.2, 0.2))
             image = self.frame(robots, camera_in_map)
-            detector = _vision.Detector(dictionary=0, fiducial_len=MARKER, track_regions=False)
+            detector = _vision.Detector(track_regions=False)
             hits = [d for d in detector.detect(image, self.camera, 0.0) if d.id == 0]
             if not hits:
                 continue
@@ -178,7 +182,8 @@ def plot(results, path):
     axes[1][1].set_yscale('log')
     axes[0][0].legend(loc='lower left')
     axes[1][1].legend(loc='upper left', fontsize=8)
-    fig.suptitle('0.15 m marker, 640x480, whole-frame detection (tools/bench_vision_reach.py)')
+    fig.suptitle('%.2f m marker, 640x480, whole-frame detection (tools/bench_vision_reach.py)'
+                 % course_marker.size)
     fig.tight_layout()
     fig.savefig(path, dpi=80)
 

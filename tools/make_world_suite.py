@@ -192,7 +192,8 @@ def write_world(out, name, doc, starts):
                'map: ../../maps/%s.yaml\nunknown_is_solid: true\nrobots:\n'
                '  - name: leader\n    model: waffle\n    pose: {x: %g, y: %g, yaw: %g}\n'
                '  - name: follower\n    model: waffle\n    pose: {x: %g, y: %g, yaw: %g}\n'
-               '    sensors:\n      camera: {hfov: 1.3439, width: 640, height: 480, rate: 30}\n'
+               '    sensors:\n'
+               '      camera: {enabled: true}  # hfov, width, height, rate: the R200 defaults\n'
                % (summary, name, lx, ly, lyaw, fx, fy, fyaw))
 
 

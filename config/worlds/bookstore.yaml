@@ -11,4 +11,4 @@ robots:
     model: waffle
     pose: {x: -4.0, y: -3.0, yaw: 0.0}
     sensors:
-      camera: {hfov: 1.3439, width: 640, height: 480, rate: 30}
+      camera: {enabled: true}  # hfov, width, height, rate: the R200 defaults

@@ -10,4 +10,4 @@ robots:
     model: waffle
     pose: {x: 1.6, y: 2.15, yaw: 0}
     sensors:
-      camera: {hfov: 1.3439, width: 640, height: 480, rate: 30}
+      camera: {enabled: true}  # hfov, width, height, rate: the R200 defaults

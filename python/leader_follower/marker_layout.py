@@ -7,10 +7,8 @@ Rz(a) * [[0,0,1],[1,0,0],[0,1,0]], which is the roll-pitch-yaw rotation (pi/2, 0
 import math
 from dataclasses import dataclass
 
+from leader_follower._core import course_marker
 from leader_follower.transforms import quaternion_from_euler
-
-DICT_4X4_50 = 0
-MODULES_4X4 = 6  # 4 data bits plus one black border bit on each side
 
 
 @dataclass(frozen=True)
@@ -51,12 +49,15 @@ class MarkerLayout:
         return (self.front, self.back)
 
 
-def course_layout(robot='leader', height=0.30, front_x=-0.04, back_x=-0.05, size=0.15,
-                  border_modules=2, marker_id=0, dictionary=DICT_4X4_50, parent_frame=None):
-    """The course's marker: DICT_4X4_50 id 0, 0.15 m, front yaw 0, back yaw pi.
+def course_layout(robot='leader', height=course_marker.height, front_x=course_marker.front_x,
+                  back_x=course_marker.back_x, size=course_marker.size,
+                  border_modules=course_marker.border_modules, marker_id=course_marker.marker_id,
+                  dictionary=course_marker.dictionary, parent_frame=None):
+    """The course's marker (_core.course_marker) on robot, front yaw 0, back yaw pi; each
+    argument overrides one of its facts.
 
-    border_modules is the white border in marker modules (size / 6 each for 4x4): one
-    module is the minimum a detector needs, two keep far, oblique views sub-pixel accurate.
+    border_modules is the white border in marker modules (size / modules each): one module
+    is the minimum a detector needs, two keep far, oblique views sub-pixel accurate.
     """
     if size <= 0 or not math.isfinite(size):
         raise ValueError('marker size must be a positive number of metres, got %r' % (size,))
@@ -65,6 +66,6 @@ def course_layout(robot='leader', height=0.30, front_x=-0.04, back_x=-0.05, size
     parent = parent_frame or '%s_tf/base_footprint' % robot
     return MarkerLayout(
         robot=robot, parent_frame=parent, marker_id=marker_id, dictionary=dictionary,
-        size=size, border=border_modules * size / MODULES_4X4,
+        size=size, border=border_modules * size / course_marker.modules,
         front=Face('%s_marker_front' % robot, front_x, 0.0, height, 0.0),
         back=Face('%s_marker_back' % robot, back_x, 0.0, height, math.pi))

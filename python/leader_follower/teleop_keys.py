@@ -1,6 +1,8 @@
 """Key-to-velocity mapping in the style of turtlebot3_teleop_key (no terminal, no rospy)."""
 from dataclasses import dataclass
 
+from leader_follower._core import waffle
+
 HELP = """Drive the robot (turtlebot3_teleop_key keys):
         w
    a    s    d
@@ -17,8 +19,8 @@ QUIT_KEYS = ('\x03', 'q')
 
 @dataclass
 class TeleopKeys:
-    max_linear: float = 0.26     # m/s
-    max_angular: float = 1.82    # rad/s
+    max_linear: float = waffle.max_linear_speed     # m/s
+    max_angular: float = waffle.max_angular_speed   # rad/s
     linear_step: float = 0.01    # m/s per key press
     angular_step: float = 0.1    # rad/s per key press
     linear: float = 0.0

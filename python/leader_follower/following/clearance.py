@@ -5,8 +5,10 @@ import math
 
 import numpy as np
 
-# TurtleBot3 Waffle footprint in base_link (docs/architecture.md), x forward, y left, m.
-WAFFLE_FOOTPRINT = ((-0.205, -0.145), (-0.205, 0.145), (0.077, 0.145), (0.077, -0.145))
+from leader_follower._core import waffle
+
+# TurtleBot3 Waffle footprint in base_link (the robot model), x forward, y left, m.
+WAFFLE_FOOTPRINT = waffle.footprint
 
 
 def scan_points(ranges, angle_min, angle_increment, range_min, range_max, origin=(0, 0, 0)):

@@ -4,6 +4,7 @@ from collections import namedtuple
 from dataclasses import dataclass, fields
 from typing import Optional
 
+from leader_follower._core import waffle
 from leader_follower.goal_geometry import Pose2D
 
 DETECT_FOLLOW = 'detect_follow'
@@ -12,7 +13,7 @@ EXPLORE = 'explore'
 STOPPED = 'stopped'
 MODES = (DETECT_FOLLOW, ROTATE_SEARCH, EXPLORE, STOPPED)
 
-WAFFLE_MAX_ANGULAR = 1.82  # rad/s
+WAFFLE_MAX_ANGULAR = waffle.max_angular_speed  # rad/s
 
 # Navigation status of the follower's latest move_base goal.
 NAV_IDLE, NAV_ACTIVE, NAV_SUCCEEDED, NAV_FAILED = 'idle', 'active', 'succeeded', 'failed'

@@ -18,6 +18,7 @@ from leader_follower.following.types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, N
                                              CancelGoal, Exit, FollowerParams, Inputs,
                                              ModeChange, Note, SendGoal, Velocity)
 from leader_follower.leader_goal import parse_leader_goal
+from leader_follower._core import course_marker
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FollowerMode, MissionState
 from leader_follower.nodes import lockstep
@@ -46,9 +47,9 @@ class FollowerNode:
         action = private('move_base_action', '/follower/move_base', where)
         self.layout = course_layout(
             robot=private('leader', 'leader', where),
-            height=private('marker_height', 0.30, where),
-            front_x=private('marker_front_x', -0.04, where),
-            back_x=private('marker_back_x', -0.05, where))
+            height=private('marker_height', course_marker.height, where),
+            front_x=private('marker_front_x', course_marker.front_x, where),
+            back_x=private('marker_back_x', course_marker.back_x, where))
         if self.heading_source not in HEADING_SOURCES:
             raise ValueError('follower: ~heading_source = %r must be one of %s'
                              % (self.heading_source, ', '.join(HEADING_SOURCES)))

@@ -2,10 +2,15 @@
 import rospy
 from geometry_msgs.msg import Pose
 
+from leader_follower._core import course_marker
 from leader_follower.marker_layout import course_layout
 from leader_follower.msg import MarkerPlate
 from leader_follower.nodes.common import main_exit, private
 from leader_follower.srv import AttachObject
+
+
+# The course marker's facts this node lets a user override (course_layout's arguments).
+MARKER_KEYS = ('marker_id', 'dictionary', 'size', 'border_modules', 'height', 'front_x', 'back_x')
 
 
 def plate_message(layout, face):
@@ -25,13 +30,7 @@ class SpawnMarkerNode:
         self.layout = course_layout(
             robot=robot,
             parent_frame=private('parent_frame', '', where) or None,
-            marker_id=private('marker_id', 0, where),
-            dictionary=private('dictionary', 0, where),
-            size=private('size', 0.15, where),
-            border_modules=private('border_modules', 2, where),
-            height=private('height', 0.30, where),
-            front_x=private('front_x', -0.04, where),
-            back_x=private('back_x', -0.05, where))
+            **{key: private(key, getattr(course_marker, key), where) for key in MARKER_KEYS})
         self.service = private('service', '/world/attach_object', where)
         self.timeout = private('service_timeout', 30.0, where)
 

@@ -15,10 +15,9 @@ from leader_follower.teleop_keys import QUIT_KEYS, TeleopKeys
 class TeleopKeyNode:
     def __init__(self):
         where = 'teleop_key'
-        self.keys = TeleopKeys(max_linear=private('max_linear', 0.26, where),
-                               max_angular=private('max_angular', 1.82, where),
-                               linear_step=private('linear_step', 0.01, where),
-                               angular_step=private('angular_step', 0.1, where))
+        defaults = TeleopKeys()
+        self.keys = TeleopKeys(**{key: private(key, getattr(defaults, key), where) for key in
+                                  ('max_linear', 'max_angular', 'linear_step', 'angular_step')})
         self.rate = private('rate', 10.0, where)
         if self.rate <= 0:
             raise ValueError('teleop_key: ~rate = %r must be positive (Hz, sim time)' % self.rate)
