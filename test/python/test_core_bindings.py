@@ -35,3 +35,16 @@ def test_bad_map_raises_config_error_with_file_and_key():
 def test_angles():
     assert _core.normalize_angle(3 * math.pi) == pytest.approx(math.pi)
     assert _core.yaw_from_quaternion(0, 0, math.sin(0.3), math.cos(0.3)) == pytest.approx(0.6)
+
+
+def test_the_robot_model_is_the_turtlebot3_waffle():
+    """The one definition of the robot (world/waffle.hpp) holds the graph contract's facts."""
+    from leader_follower._core import waffle
+    corners = {tuple(round(c, 9) for c in corner) for corner in waffle.footprint}
+    assert corners == {(-0.205, -0.145), (-0.205, 0.145), (0.077, 0.145), (0.077, -0.145)}
+    assert waffle.wheel_separation == pytest.approx(0.287)
+    assert 2 * waffle.wheel_radius == pytest.approx(0.066)
+    assert (waffle.max_linear_speed, waffle.max_angular_speed) == pytest.approx((0.26, 1.82))
+    assert waffle.camera_hfov == pytest.approx(1.3439)
+    assert (waffle.camera_width, waffle.camera_height) == (640, 480)
+    assert waffle.camera_rate == pytest.approx(30.0)

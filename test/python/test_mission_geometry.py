@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from leader_follower import goal_geometry as geo
+from leader_follower._core import waffle
 from leader_follower.marker_layout import course_layout
 from leader_follower.transforms import (compose, inverse, normalize_angle, quaternion_from_euler,
                                         quaternion_from_matrix, quaternion_from_yaw,
@@ -140,10 +141,13 @@ def test_scan_clearance_for_turning_and_backing():
     ranges[180] = 0.40   # behind the scanner
     ranges[90] = 0.30    # to the left
     points = clearance.scan_points(ranges, 0.0, 2 * math.pi / 360, 0.12, 3.5,
-                                   origin=(-0.064, 0.0, 0.0))
+                                   origin=(*waffle.laser_in_base[:2], 0.0))
+    laser_x = waffle.laser_in_base[0]
     assert len(points) == 3
-    assert clearance.turn_clearance(points) == pytest.approx(math.hypot(0.064, 0.30), abs=1e-6)
-    assert clearance.rear_clearance(points) == pytest.approx(0.464 - 0.205, abs=1e-6)
+    assert clearance.turn_clearance(points) == pytest.approx(math.hypot(laser_x, 0.30), abs=1e-6)
+    # The return 0.40 m behind the scanner, from the footprint's rear edge.
+    assert clearance.rear_clearance(points) == pytest.approx(
+        0.40 - laser_x + waffle.rear_x, abs=1e-6)
     assert clearance.circumscribed_radius() == pytest.approx(0.2511, abs=1e-4)
     empty = clearance.scan_points([0.05, math.nan], 0.0, 0.1, 0.12, 3.5)
     assert clearance.turn_clearance(empty) == math.inf

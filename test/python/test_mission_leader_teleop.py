@@ -1,5 +1,7 @@
 import pytest
 
+from leader_follower._core import waffle
+
 from leader_follower.freshness import detection_age, is_fresh
 from leader_follower.leader_tour import TourProgress, run_tour
 from leader_follower.teleop_keys import TeleopKeys
@@ -119,18 +121,18 @@ def test_teleop_keys_like_turtlebot3():
     assert keys.press('w') and keys.linear == pytest.approx(0.01)
     for _ in range(100):
         keys.press('w')
-    assert keys.linear == pytest.approx(0.26)
+    assert keys.linear == pytest.approx(waffle.max_linear_speed)
     for _ in range(30):
         keys.press('d')
-    assert keys.angular == pytest.approx(-1.82)
+    assert keys.angular == pytest.approx(-waffle.max_angular_speed)
     assert not keys.press('z')
     keys.press('x')
-    assert keys.linear == pytest.approx(0.25)
+    assert keys.linear == pytest.approx(waffle.max_linear_speed - 0.01)
     assert keys.press(' ') and (keys.linear, keys.angular) == (0.0, 0.0)
     keys.press('a')
     keys.press('s')
     assert keys.angular == 0.0
-    assert '0.26 m/s' in keys.help() and 'room_service' in keys.help()
+    assert '%.2f m/s' % waffle.max_linear_speed in keys.help() and 'room_service' in keys.help()
     assert keys.status() == 'currently: linear 0.00 m/s, angular 0.00 rad/s'
     with pytest.raises(ValueError, match='~max_linear = -1'):
         TeleopKeys(max_linear=-1)

@@ -7,11 +7,12 @@ import os
 import pytest
 
 from leader_follower import _nav, _world
+from leader_follower._core import waffle
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SMALL_HOUSE_WORLD = os.path.join(ROOT, 'config', 'worlds', 'small_house.yaml')
 SMALL_HOUSE_MAP = os.path.join(ROOT, 'maps', 'small_house.yaml')
-LASER_X = -0.064  # base_scan in base_footprint (docs/architecture.md)
+LASER_X = waffle.laser_in_base[0]  # base_scan in base_footprint
 CONTROL_DT = 0.1
 
 

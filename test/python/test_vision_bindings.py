@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from leader_follower import _vision
+from leader_follower._core import waffle
+from leader_follower.marker_layout import course_layout
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FIXTURES = os.path.join(ROOT, 'test', 'fixtures', 'vision')
@@ -21,10 +23,12 @@ def planar(x, y, yaw):
 
 def leader_view(gap, border=0.03):
     """Follower at (-2, 0) facing +x; the leader gap m ahead facing back, front plate on."""
+    front = course_layout().front
+    camera_x, camera_y, _ = waffle.camera_in_base
     follower = planar(-2.0, 0.0, 0.0)
-    leader = planar(-2.0 + 0.069 + gap + 0.04, -0.047, math.pi)
-    offset = _vision.upright_plate_offset(-0.04, 0.0, 0.30, 0.0)
-    plates = [_vision.MarkerPlate('leader', offset, 0, 0, 0.15, border)]
+    leader = planar(-2.0 + camera_x + gap - front.x, camera_y, math.pi)
+    offset = _vision.upright_plate_offset(front.x, front.y, front.z, front.yaw)
+    plates = [_vision.MarkerPlate('leader', offset, border=border)]
     camera_in_map = follower @ _vision.waffle_camera_mount()
     truth = np.linalg.inv(camera_in_map) @ leader @ offset
     return [('follower', follower), ('leader', leader)], plates, camera_in_map, truth
@@ -33,7 +37,7 @@ def leader_view(gap, border=0.03):
 def test_render_then_detect_recovers_the_marker_pose():
     renderer = _vision.Renderer.from_world_file(os.path.join(FIXTURES, 'world.yaml'))
     camera = _vision.PinholeCamera.from_hfov(640, 480)
-    detector = _vision.Detector(dictionary=0, fiducial_len=0.15)
+    detector = _vision.Detector()  # the course marker's dictionary and size
     for gap in (0.6, 1.2, 2.0):
         robots, plates, camera_in_map, truth = leader_view(gap)
         image = renderer.render(robots, plates, camera_in_map, camera, 'follower')
@@ -47,8 +51,8 @@ def test_render_then_detect_recovers_the_marker_pose():
 
 
 def test_camera_intrinsics_follow_the_field_of_view():
-    camera = _vision.PinholeCamera.from_hfov(1280, 960, 1.3439)
-    assert camera.fx == pytest.approx(640.0 / math.tan(1.3439 / 2))
+    camera = _vision.PinholeCamera.from_hfov(1280, 960, 1.2)
+    assert camera.fx == pytest.approx(640.0 / math.tan(1.2 / 2))
     assert camera.fy == pytest.approx(camera.fx)
     assert (camera.cx, camera.cy) == (639.5, 479.5)
 

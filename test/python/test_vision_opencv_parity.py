@@ -5,6 +5,7 @@ import cv2
 import numpy as np
 
 from leader_follower import _vision
+from leader_follower.marker_layout import course_layout
 
 
 def opencv_detect(grey, window, dictionary=0):
@@ -78,7 +79,9 @@ def test_rendered_frame_agrees_with_opencv():
     leader = np.eye(4)
     leader[:3, :3] = [[-1, 0, 0], [0, -1, 0], [0, 0, 1]]
     leader[0, 3], leader[1, 3] = 1.4, -0.4  # clear of the short wall at x = 1, y in [0, 2]
-    plate = _vision.MarkerPlate('leader', _vision.upright_plate_offset(-0.04, 0, 0.3, 0.0))
+    front = course_layout().front
+    plate = _vision.MarkerPlate('leader', _vision.upright_plate_offset(front.x, front.y, front.z,
+                                                                       front.yaw))
     image = renderer.render([('follower', follower), ('leader', leader)], [plate],
                             follower @ _vision.waffle_camera_mount(), camera, 'follower')
     grey = cv2.cvtColor(image, cv2.COLOR_RGB2GRAY)

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from leader_follower import _world
+from leader_follower._core import waffle
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # The quick-test room with its noise models off (tests compare with exact values).
@@ -45,7 +46,9 @@ def test_scan_sees_walls_and_the_follower():
     assert isinstance(ranges, np.ndarray) and ranges.shape == (360,)
     assert math.isinf(ranges[0]) and ranges[0] > 0
     assert ranges[270] == pytest.approx(0.9, abs=0.005)
-    assert ranges[180] == pytest.approx(2.0 - 0.064 - 1.077, abs=0.005)
+    # The follower's front edge, 1 m behind the leader's centre, seen from its laser.
+    laser_x = waffle.laser_in_base[0]
+    assert ranges[180] == pytest.approx(2.0 + laser_x - (1.0 + waffle.front_x), abs=0.005)
     assert scan['range_max'] == pytest.approx(3.5)
 
 

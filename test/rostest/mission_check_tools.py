@@ -14,6 +14,7 @@ import rostest
 import tf2_ros
 from geometry_msgs.msg import Twist
 
+from leader_follower.marker_layout import course_layout
 from leader_follower.msg import FiducialTransform, FiducialTransformArray, WorldState
 from leader_follower.srv import RecordRoom
 from leader_follower.transforms import rotation_matrix
@@ -40,15 +41,16 @@ class MissionTools(unittest.TestCase):
             plates.update({p.name: p for p in msg.plates})
         rospy.Subscriber('/world/state', WorldState, on_state)
         wait_for(lambda: len(plates) == 2, 'two plates in /world/state')
-        for name, x, yaw in (('leader_marker_front', -0.04, 0.0),
-                             ('leader_marker_back', -0.05, math.pi)):
-            plate = plates[name]
+        layout = course_layout()
+        for face in layout.faces:
+            plate, yaw = plates[face.name], face.yaw
             self.assertEqual(plate.parent_frame, 'leader_tf/base_footprint')
-            self.assertEqual((plate.dictionary, plate.marker_id), (0, 0))
-            self.assertAlmostEqual(plate.size, 0.15)
-            self.assertAlmostEqual(plate.border, 0.05)
+            self.assertEqual((plate.dictionary, plate.marker_id),
+                             (layout.dictionary, layout.marker_id))
+            self.assertAlmostEqual(plate.size, layout.size)
+            self.assertAlmostEqual(plate.border, layout.border)
             p, o = plate.offset.position, plate.offset.orientation
-            np.testing.assert_allclose((p.x, p.y, p.z), (x, 0.0, 0.30), atol=1e-9)
+            np.testing.assert_allclose((p.x, p.y, p.z), face.translation, atol=1e-9)
             axes = rotation_matrix((o.x, o.y, o.z, o.w))
             np.testing.assert_allclose(axes[:, 2], (math.cos(yaw), math.sin(yaw), 0), atol=1e-9)
             np.testing.assert_allclose(axes[:, 1], (0, 0, 1), atol=1e-9)

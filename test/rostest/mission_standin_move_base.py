@@ -15,6 +15,7 @@ import tf2_ros
 from geometry_msgs.msg import Twist
 from move_base_msgs.msg import MoveBaseAction
 
+from leader_follower._core import waffle
 from leader_follower.goal_geometry import pose2d_from_transform
 from leader_follower.transforms import normalize_angle
 
@@ -26,8 +27,8 @@ class StandinMoveBase:
     def __init__(self):
         self.robot = rospy.get_param('~robot')
         self.other = rospy.get_param('~other', '')
-        self.max_linear = rospy.get_param('~max_linear', 0.26)
-        self.max_angular = rospy.get_param('~max_angular', 1.82)
+        self.max_linear = rospy.get_param('~max_linear', waffle.max_linear_speed)
+        self.max_angular = rospy.get_param('~max_angular', waffle.max_angular_speed)
         self.buffer = tf2_ros.Buffer()
         self.listener = tf2_ros.TransformListener(self.buffer)
         self.cmd_pub = rospy.Publisher('/%s/cmd_vel' % self.robot, Twist, queue_size=1)

@@ -21,14 +21,15 @@ from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 
+from leader_follower._core import waffle
 from leader_follower.goal_geometry import pose2d_from_transform
 from leader_follower.msg import FiducialTransform, FiducialTransformArray, WorldState
 from leader_follower.srv import AttachObject, AttachObjectResponse
 from leader_follower.transforms import (compose, inverse, normalize_angle, quaternion_from_euler,
                                         quaternion_from_yaw, rotation_matrix)
 
-# base_footprint -> camera_rgb_optical_frame of the Waffle (docs/architecture.md)
-CAMERA = compose(((0.069, -0.047, 0.117), (0, 0, 0, 1)),
+# base_footprint -> camera_rgb_optical_frame of the Waffle (the robot model)
+CAMERA = compose((waffle.camera_in_base, (0, 0, 0, 1)),
                  ((0, 0, 0), quaternion_from_euler(-math.pi / 2, 0, -math.pi / 2)))
 BLOCK_DISTANCE = 0.38  # m, centre to centre, for the stand-in move_base's obstacle stop
 FLOOR_HALF_SIZE = 20.0  # m; goals farther out are aborted, as a planner finds no path
@@ -105,7 +106,7 @@ class StandinWorld:
         self.rtf = rospy.get_param('~real_time_factor', 4.0)
         self.dt = rospy.get_param('~physics_period', 0.05)
         self.camera_period = rospy.get_param('~camera_period', 0.1)
-        self.hfov = rospy.get_param('~hfov', 1.3439)
+        self.hfov = rospy.get_param('~hfov', waffle.camera_hfov)
         self.max_range = rospy.get_param('~max_range', 3.5)
         self.blind = rospy.get_param('~blind_periods', [])
         self.stale = rospy.get_param('~stale_periods', [])
@@ -120,7 +121,8 @@ class StandinWorld:
         for spec in rospy.get_param('~robots'):
             self.robots[spec['name']] = Robot(
                 spec['name'], spec['x'], spec['y'], spec.get('yaw', 0.0),
-                spec.get('max_linear', 0.26), spec.get('max_angular', 1.82),
+                spec.get('max_linear', waffle.max_linear_speed),
+                spec.get('max_angular', waffle.max_angular_speed),
                 '/%s/move_base' % spec['name'], lambda: self.now)
         self.plates = []
         self.now = 0.0

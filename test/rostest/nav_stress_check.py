@@ -17,13 +17,14 @@ from geometry_msgs.msg import Pose2D, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry, Path
 
+from leader_follower._core import waffle
 from leader_follower.msg import ContactEvent
 from leader_follower.srv import SetRobotPose
 
 ROBOTS = ('leader', 'follower')
 WALL_LIMIT = 60.0   # s of wall time a condition may take
 GOAL_LIMIT = 150.0  # s of sim time a goal may take
-FRONT = 0.077       # m, the footprint's front edge ahead of the centre (the robot model)
+FRONT = waffle.front_x  # m, the footprint's front edge ahead of the centre
 STATES = {GoalStatus.SUCCEEDED: 'succeeded', GoalStatus.ABORTED: 'aborted',
           GoalStatus.PREEMPTED: 'preempted'}
 

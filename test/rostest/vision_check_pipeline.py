@@ -12,6 +12,7 @@ import rospy
 import yaml
 import rostest
 from fiducial_msgs.msg import FiducialArray, FiducialTransformArray
+from leader_follower._core import waffle
 from sensor_msgs.msg import CameraInfo, Image
 
 WAIT = 60.0  # s wall: upper limit for each condition
@@ -53,7 +54,7 @@ class TestVisionPipeline(unittest.TestCase):
             stamps = [m.header.stamp.to_sec() for m in self.images[-15:]]
         self.assertEqual((image.width, image.height, image.encoding), (640, 480, 'rgb8'))
         self.assertEqual(image.header.frame_id, 'follower_tf/camera_rgb_optical_frame')
-        fx = 320.0 / math.tan(1.3439 / 2)
+        fx = 320.0 / math.tan(waffle.camera_hfov / 2)
         self.assertAlmostEqual(info.K[0], fx, places=6)
         self.assertAlmostEqual(info.K[4], fx, places=6)
         self.assertEqual((info.width, info.height), (640, 480))

@@ -8,8 +8,12 @@ import time
 import rospy
 import tf2_ros
 from geometry_msgs.msg import Pose, TransformStamped
+from leader_follower._core import waffle
+from leader_follower.marker_layout import course_layout
 from leader_follower.msg import MarkerPlate, RobotState, WorldState
 from rosgraph_msgs.msg import Clock
+
+LAYOUT = course_layout()
 
 
 def pose(x, y, z, qx, qy, qz, qw):
@@ -23,17 +27,12 @@ def planar(x, y, yaw):
     return pose(x, y, 0.0, 0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
 
 
-def plate(name, x, yaw):
-    """A face looking along the parent's (cos yaw, sin yaw, 0), upright.
-
-    Its rotation Rz(yaw) * [[0,0,1],[1,0,0],[0,1,0]] as a quaternion is Rz(yaw) * q0 with
-    q0 = (0.5, 0.5, 0.5, 0.5) (x, y, z, w).
-    """
-    c, s = math.cos(yaw / 2), math.sin(yaw / 2)
-    qx, qy, qz, qw = 0.5 * (c - s), 0.5 * (c + s), 0.5 * (c + s), 0.5 * (c - s)
-    msg = MarkerPlate(name=name, parent_frame='leader_tf/base_footprint', dictionary=0,
-                      marker_id=0, size=0.15, border=0.03)
-    msg.offset = pose(x, 0.0, 0.30, qx, qy, qz, qw)
+def plate(face):
+    """One face of the course marker, as the spawner attaches it."""
+    msg = MarkerPlate(name=face.name, parent_frame=LAYOUT.parent_frame,
+                      dictionary=LAYOUT.dictionary, marker_id=LAYOUT.marker_id, size=LAYOUT.size,
+                      border=LAYOUT.border)
+    msg.offset = pose(*face.translation, *face.rotation)
     return msg
 
 
@@ -47,8 +46,8 @@ class StandIn:
         mount = TransformStamped()
         mount.header.frame_id = 'follower_tf/base_footprint'
         mount.child_frame_id = 'follower_tf/camera_rgb_optical_frame'
-        mount.transform.translation.x, mount.transform.translation.z = 0.069, 0.117
-        mount.transform.translation.y = -0.047
+        t = mount.transform.translation
+        t.x, t.y, t.z = waffle.camera_in_base
         mount.transform.rotation.x, mount.transform.rotation.y = -0.5, 0.5
         mount.transform.rotation.z, mount.transform.rotation.w = -0.5, 0.5
         self.static.sendTransform(mount)
@@ -63,13 +62,14 @@ class StandIn:
         state = WorldState()
         state.header.stamp = now
         state.header.frame_id = 'map'
-        # The leader's front face 0.04 m behind its base_footprint; keep the face at stand_off.
-        face_x = 0.069 + self.stand_off
-        lx, ly = face_x + 0.04 * math.cos(yaw), -0.047 + 0.04 * math.sin(yaw)
+        # The leader's front face behind its base_footprint; keep the face at stand_off.
+        camera_x, camera_y, _ = waffle.camera_in_base
+        behind = -LAYOUT.front.x
+        lx = camera_x + self.stand_off + behind * math.cos(yaw)
+        ly = camera_y + behind * math.sin(yaw)
         state.robots = [RobotState(name='follower', pose=planar(0.0, 0.0, 0.0)),
                         RobotState(name='leader', pose=planar(lx, ly, yaw))]
-        state.plates = [plate('leader_marker_front', -0.04, 0.0),
-                        plate('leader_marker_back', -0.05, math.pi)]
+        state.plates = [plate(face) for face in LAYOUT.faces]
         self.state_pub.publish(state)
 
 

@@ -5,6 +5,7 @@ import math
 import time
 import unittest
 
+import numpy as np
 import rospy
 import rostest
 import tf
@@ -14,6 +15,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 
+from leader_follower._core import waffle
 from leader_follower.msg import WorldState
 
 ROBOTS = ('leader', 'follower')
@@ -110,8 +112,8 @@ class WorldGraphTest(unittest.TestCase):
         optical = self.buffer.lookup_transform('follower_tf/base_footprint',
                                                'follower_tf/camera_rgb_optical_frame',
                                                rospy.Time(0))
-        self.assertAlmostEqual(optical.transform.translation.x, 0.069, places=6)
-        self.assertAlmostEqual(optical.transform.translation.z, 0.117, places=6)
+        t = optical.transform.translation
+        np.testing.assert_allclose((t.x, t.y, t.z), waffle.camera_in_base, atol=1e-6)
 
     def test_4_course_robot_moves_and_is_seen_moving(self):
         self.tf1.waitForTransform('/map', '/follower_tf/base_link', rospy.Time(0),
