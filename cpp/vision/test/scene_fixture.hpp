@@ -7,6 +7,8 @@
 #include "leader_follower/vision/camera_model.hpp"
 #include "leader_follower/vision/detector.hpp"
 #include "leader_follower/vision/renderer.hpp"
+#include "leader_follower/world/course_marker.hpp"
+#include "leader_follower/world/waffle.hpp"
 
 namespace leader_follower {
 namespace vision {
@@ -54,24 +56,34 @@ struct MarkerView {
   Eigen::Isometry3d marker_in_camera;  // ground truth
 };
 
-// Leader placed so that its front plate (yaw 0, 0.30 m high) is `range` m ahead of the
+// The course marker's faces in the leader's base_footprint.
+namespace course_marker = world::course_marker;
+inline Eigen::Isometry3d frontPlateOffset() {
+  return uprightPlateOffset(course_marker::kFrontX, 0.0, course_marker::kHeight, 0.0);
+}
+inline Eigen::Isometry3d backPlateOffset() {
+  return uprightPlateOffset(course_marker::kBackX, 0.0, course_marker::kHeight, M_PI);
+}
+
+// Leader placed so that its front plate (the course marker's) is `range` m ahead of the
 // camera along its optical axis, turned by `off_axis` rad about the vertical.
-inline MarkerView frontPlateView(double range, double off_axis, double border = 0.03,
-                                 double lateral = 0.0) {
+inline MarkerView frontPlateView(double range, double off_axis,
+                                 double border = course_marker::kBorder, double lateral = 0.0) {
   MarkerView view;
   const Eigen::Isometry3d follower = planarPose(0.0, 0.0, 0.0);
   view.camera_in_map = follower * waffleCameraMount();
   const Eigen::Vector3d cam = view.camera_in_map.translation();
   const double yaw = M_PI + off_axis;  // the front face looks back at the camera
-  const Eigen::Isometry3d plate_offset = uprightPlateOffset(-0.04, 0.0, 0.30, 0.0);
+  const Eigen::Isometry3d plate_offset = frontPlateOffset();
   // Place the leader so that the plate centre lands at (cam.x + range, cam.y + lateral).
   const Eigen::Vector2d plate_xy(cam.x() + range, cam.y() + lateral);
   const Eigen::Vector2d offset_xy = Eigen::Rotation2Dd(yaw) * plate_offset.translation().head<2>();
   const Eigen::Isometry3d leader =
       planarPose(plate_xy.x() - offset_xy.x(), plate_xy.y() - offset_xy.y(), yaw);
   view.scene.robots = {{"follower", follower}, {"leader", leader}};
-  view.scene.plates = {{"leader", plate_offset, 0, 0, 0.15, border},
-                       {"leader", uprightPlateOffset(-0.05, 0.0, 0.30, M_PI), 0, 0, 0.15, border}};
+  MarkerPlate front{"leader", plate_offset}, back{"leader", backPlateOffset()};
+  front.border = back.border = border;
+  view.scene.plates = {front, back};
   view.marker_in_camera = view.camera_in_map.inverse() * leader * plate_offset;
   return view;
 }
@@ -82,7 +94,9 @@ inline double markerYaw(const Eigen::Matrix3d& rotation) {
   return std::atan2(normal.x(), -normal.z());
 }
 
-inline PinholeCamera vga() { return PinholeCamera::fromHorizontalFov(640, 480, 1.3439); }
+inline PinholeCamera vga() {
+  return PinholeCamera::fromHorizontalFov(640, 480, world::waffle::kCameraHfov);
+}
 
 }  // namespace test
 }  // namespace vision

@@ -30,8 +30,9 @@ TEST(Occlusion, RobotCloseInFrontHidesTheMarker) {
   EXPECT_EQ(countMarkers(renderer, view), 1u);
   // A third Waffle whose back is 0.15 m ahead of the camera; its 0.141 m high body covers
   // the line of sight from the 0.117 m high camera to the 0.30 m high marker 2.5 m away.
-  const double camera_x = view.camera_in_map.translation().x();
-  view.scene.robots.push_back({"blocker", test::planarPose(camera_x + 0.15 + 0.205, -0.047, 0)});
+  const Eigen::Vector3d camera = view.camera_in_map.translation();
+  view.scene.robots.push_back(
+      {"blocker", test::planarPose(camera.x() + 0.15 - world::waffle::kRearX, camera.y(), 0)});
   EXPECT_EQ(countMarkers(renderer, view), 0u);
 }
 
@@ -93,9 +94,10 @@ TEST(Renderer, WallsAppearWhereTheGridHasThem) {
   EXPECT_GT(centre[0], 150);
   EXPECT_LT(centre[1], 30);
   EXPECT_GT(bottom[1], 120);
-  // Wall top edge: at 2 m (minus the camera's x offset), height 1.0 m, camera 0.117 m high.
-  const double depth = 2.0 - 0.069;
-  const int top_row = static_cast<int>(camera.cy + camera.fy * (0.117 - 1.0) / depth);
+  // Wall top edge: at 2 m (minus the camera's x offset), height 1.0 m, above the camera.
+  const Eigen::Vector3d mount = waffleCameraMount().translation();
+  const double depth = 2.0 - mount.x();
+  const int top_row = static_cast<int>(camera.cy + camera.fy * (mount.z() - 1.0) / depth);
   EXPECT_NE(image.at<cv::Vec3b>(top_row - 4, 320), centre);
   EXPECT_EQ(image.at<cv::Vec3b>(top_row + 4, 320), centre);
 }

@@ -100,13 +100,14 @@ TEST(RoundTrip, ImageErrorAndAreaAsArucoDetectDefinesThem) {
   FiducialDetector detector(DetectorConfig{});
   const FiducialDetection d = find(detector.detect(image, &camera, 0.0), 0);
   ASSERT_TRUE(d.has_pose);
-  // The black square's side is about f * 0.15 / 1.0 px; the area about its square times cos.
-  const double side = camera.fx * 0.15 / view.marker_in_camera.translation().norm();
+  // The black square's side is about f * size / 1.0 px; the area about its square times cos.
+  const double size = test::course_marker::kSize;
+  const double side = camera.fx * size / view.marker_in_camera.translation().norm();
   EXPECT_NEAR(d.fiducial_area, side * side * std::cos(20 * kDeg), 0.08 * side * side);
   EXPECT_LT(d.image_error, 0.05);
   const double diagonal =
       std::hypot(d.corners[0].x - d.corners[2].x, d.corners[0].y - d.corners[2].y);
-  EXPECT_NEAR(d.object_error, d.image_error / diagonal * d.translation.norm() / 0.15, 1e-12);
+  EXPECT_NEAR(d.object_error, d.image_error / diagonal * d.translation.norm() / size, 1e-12);
 }
 
 }  // namespace
@@ -123,11 +124,10 @@ TEST(RoundTrip, BackFaceOfALeaderDrivingAway) {
   const PinholeCamera camera = test::vga();
   const Eigen::Isometry3d follower = test::planarPose(0.0, 0.0, 0.0);
   const Eigen::Isometry3d leader = test::planarPose(1.5, 0.1, 0.2);
-  const Eigen::Isometry3d back = uprightPlateOffset(-0.05, 0.0, 0.30, M_PI);
+  const Eigen::Isometry3d back = test::backPlateOffset();
   Scene scene;
   scene.robots = {{"follower", follower}, {"leader", leader}};
-  scene.plates = {{"leader", uprightPlateOffset(-0.04, 0.0, 0.30, 0.0), 0, 0, 0.15, 0.05},
-                  {"leader", back, 0, 0, 0.15, 0.05}};
+  scene.plates = {{"leader", test::frontPlateOffset()}, {"leader", back}};
   const Eigen::Isometry3d camera_in_map = follower * waffleCameraMount();
   cv::Mat image;
   renderer.render(scene, camera_in_map, camera, "follower", &image);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "leader_follower/world/waffle.hpp"
 #include "leader_follower/world/world.hpp"
 
 namespace lfw = leader_follower::world;
@@ -50,9 +51,9 @@ TEST(WorldMotion, TurnRateGivesTheHeading) {
 TEST(WorldMotion, CommandsAboveTheLimitsAreClamped) {
   auto world = lfw::World::fromFile(kQuickTest, 0);
   drive(world.get(), kLeader, 5.0, 0.0, 1.0);
-  EXPECT_NEAR(world->velocity(kLeader).v, 0.26, 1e-4);
+  EXPECT_NEAR(world->velocity(kLeader).v, lfw::waffle::kMaxLinearSpeed, 1e-4);
   drive(world.get(), kLeader, 0.0, -9.0, 1.0);
-  EXPECT_NEAR(world->velocity(kLeader).w, -1.82, 1e-4);
+  EXPECT_NEAR(world->velocity(kLeader).w, -lfw::waffle::kMaxAngularSpeed, 1e-4);
   drive(world.get(), kLeader, NAN, NAN, 1.0);
   EXPECT_NEAR(world->velocity(kLeader).v, 0.0, 1e-6);
   EXPECT_NEAR(world->velocity(kLeader).w, 0.0, 1e-6);
@@ -74,7 +75,7 @@ TEST(WorldMotion, NoCommandForHalfASecondStopsTheRobot) {
 TEST(WorldMotion, DrivingIntoAWallStopsTheRobotAndCountsOneContact) {
   auto world = lfw::World::fromFile(kQuickTest, 0);
   drive(world.get(), kLeader, 0.26, 0.0, 25.0);  // 6.5 m worth of driving; the wall is at 5.9
-  const double front = world->pose(kLeader).x + 0.077;
+  const double front = world->pose(kLeader).x + lfw::waffle::kFrontX;
   EXPECT_NEAR(front, 5.9, 0.02);
   EXPECT_NEAR(world->velocity(kLeader).v, 0.0, 0.01);
   EXPECT_EQ(world->contactCount(), 1u);
@@ -93,7 +94,8 @@ TEST(WorldMotion, RobotsBlockEachOtherAndTheContactNamesBoth) {
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_EQ(contacts[0].body_a, "leader");
   EXPECT_EQ(contacts[0].body_b, "follower");
-  EXPECT_LT(world->pose(kFollower).x + 0.077, world->pose(kLeader).x - 0.205 + 0.03);
+  EXPECT_LT(world->pose(kFollower).x + lfw::waffle::kFrontX,
+            world->pose(kLeader).x + lfw::waffle::kRearX + 0.03);
 }
 
 bool sameBits(const leader_follower::Pose2D& a, const leader_follower::Pose2D& b) {
