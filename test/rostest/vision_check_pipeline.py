@@ -72,12 +72,13 @@ class TestVisionPipeline(unittest.TestCase):
         self.wait_for(lambda: sum(1 for m in self.transforms if m.transforms) >= 20,
                       '20 detections')
         with self.lock:
-            image_stamps = {m.header.stamp for m in self.images}
-            found = [m for m in self.transforms if m.transforms]
-            vertex_stamps = {m.header.stamp for m in self.vertices}
-        for msg in found[-10:]:
-            self.assertIn(msg.header.stamp, image_stamps)
-            self.assertIn(msg.header.stamp, vertex_stamps)
+            found = [m for m in self.transforms if m.transforms][-10:]
+        stamps = {m.header.stamp for m in found}
+        # A large image may reach this subscriber after the detection made from it.
+        self.wait_for(lambda: stamps <= {m.header.stamp for m in self.images}
+                      and stamps <= {m.header.stamp for m in self.vertices},
+                      'the images and vertices of the last 10 detections')
+        for msg in found:
             self.assertEqual(msg.header.frame_id, 'follower_tf/camera_rgb_optical_frame')
             self.assertEqual(len(msg.transforms), 1)
             t = msg.transforms[0]
