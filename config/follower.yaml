@@ -17,6 +17,8 @@ tracker_gate: 0.5            # a detection farther than this (+ max_leader_speed
 max_leader_speed: 0.35       #   prediction is an outlier; (m/s) the tracker's speed bound
 crumb_spacing: 0.15          # breadcrumbs of the leader's trail at least this far apart
 trail_reach: 0.35            # crumbs the follower came this close to are done
+trail_shortcut: 0.9          # and crumbs this close whose way along the trail is over 3x
+                             #   longer (the leader turned back past the follower)
 lookahead: 2.0               # the goal at most this far along the trail from the follower
 speed_lead: 0.0              # (s) a moving leader's goal is this x its speed closer (move_base
                              #   slows down near its goal; at least stop_distance + displacement)
@@ -54,5 +56,8 @@ scan_topic: /follower/scan   # laser for the turn/back-off clearance checks; '' 
 server_timeout: 30.0         # wait this long for move_base at start (then goals wait)
 leader: leader               # the robot that carries the marker
 marker_height: 0.30          # where the marker sits on the leader's base_footprint
-marker_front_x: -0.04        #   (must match spawn_marker_on_robot)
-marker_back_x: -0.05
+marker_front_x: 0.061        #   (must match spawn_marker_on_robot: its front_x, back_x,
+marker_back_x: -0.189        #   sides, side_x, side_y)
+marker_sides: true
+marker_side_x: -0.064
+marker_side_y: 0.125

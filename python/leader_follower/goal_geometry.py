@@ -35,12 +35,13 @@ def leader_from_face(plate_translation, plate_rotation, face):
 def leader_from_marker(plate_translation, plate_rotation, layout, previous_yaw=None):
     """(leader Pose2D, face) for a plate seen in the map frame.
 
-    Both faces carry the same id, so one view fits two leader headings half a turn apart.
-    The face whose leader heading is nearer previous_yaw wins; with no history the back face
-    does, because the follower starts behind the leader.
+    All faces carry the same id, so one view fits as many leader headings as the layout has
+    faces (half a turn apart with two, a quarter with four). The face whose leader heading
+    is nearest previous_yaw wins; with no history the back face does, because the follower
+    starts behind the leader.
     """
-    candidates = [(leader_from_face(plate_translation, plate_rotation, f), f)
-                  for f in (layout.back, layout.front)]
+    faces = (layout.back,) + tuple(f for f in layout.faces if f is not layout.back)
+    candidates = [(leader_from_face(plate_translation, plate_rotation, f), f) for f in faces]
     if previous_yaw is None:
         return candidates[0]
     return min(candidates, key=lambda c: abs(normalize_angle(c[0].yaw - previous_yaw)))

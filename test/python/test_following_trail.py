@@ -63,3 +63,21 @@ def test_length_is_bounded():
     for i in range(200):
         trail.add(0.1 * i, 0.0)
     assert trail.length() <= 5.0 + 1e-9 and trail.end() == pytest.approx((19.9, 0.0))
+
+
+def test_a_leader_that_turned_back_past_the_follower_is_not_followed_round_the_loop():
+    # the leader drove 3 m east, turned and came back west 0.6 m beside the follower
+    trail = Trail(spacing=0.15)
+    for i in range(31):
+        trail.add(1.0 + 0.1 * i, 0.0)
+    for i in range(46):
+        trail.add(4.0 - 0.1 * i, 0.6)
+    follower = Pose2D(0.9, 0.0, 0.0)
+    trail.prune(follower)
+    assert trail.points and all(x < 0.5 for x, _ in trail.points)
+    goal = trail.goal(follower, Pose2D(-1.0, 0.6, math.pi), 0.8, 2.0)
+    assert goal.x < follower.x                      # towards the leader, not round the loop
+    # a corner the follower has not reached yet is no detour: its crumbs stay
+    corner = corner_trail()
+    corner.prune(Pose2D(2.0, 0.0, 0.0))
+    assert corner.points[0] == pytest.approx((2.4, 0.0)) and len(corner.points) == 14

@@ -50,9 +50,13 @@ def test_face_rotation_is_the_documented_plate_frame(face_yaw):
 
 
 def test_course_layout_values():
-    assert (LAYOUT.front.name, LAYOUT.back.name) == ('leader_marker_front', 'leader_marker_back')
-    assert LAYOUT.front.translation == (-0.04, 0.0, 0.30)
-    assert LAYOUT.back.translation == (-0.05, 0.0, 0.30)
+    assert [f.name for f in LAYOUT.faces] == ['leader_marker_front', 'leader_marker_back',
+                                              'leader_marker_left', 'leader_marker_right']
+    assert LAYOUT.front.translation == (0.061, 0.0, 0.30)
+    assert LAYOUT.back.translation == (-0.189, 0.0, 0.30)
+    assert [f.yaw for f in LAYOUT.faces] == [0.0, math.pi, math.pi / 2, -math.pi / 2]
+    two = course_layout(front_x=-0.04, back_x=-0.05, sides=False)
+    assert [f.name for f in two.faces] == ['leader_marker_front', 'leader_marker_back']
     assert LAYOUT.parent_frame == 'leader_tf/base_footprint'
     assert (LAYOUT.dictionary, LAYOUT.marker_id, LAYOUT.size) == (0, 0, 0.15)
     assert LAYOUT.border == pytest.approx(0.05)
@@ -60,14 +64,32 @@ def test_course_layout_values():
         course_layout(border_modules=0)
 
 
-def test_leader_recovered_from_either_face_for_many_poses():
+def test_plates_make_a_box_inside_the_footprint():
+    # each plate (with its border) spans 0.25 m; edges meet at the box's corners, so no
+    # plate hides part of another's face, and the box stays inside the Waffle's outline
+    half = LAYOUT.size / 2 + LAYOUT.border
+    corners = set()
+    for face in LAYOUT.faces:
+        c, s = math.cos(face.yaw), math.sin(face.yaw)
+        for side in (-half, half):
+            corners.add((round(face.x - s * side, 6), round(face.y + c * side, 6)))
+    assert len(corners) == 4
+    for x, y in corners:
+        assert -0.205 <= x <= 0.077 and abs(y) <= 0.145
+
+
+@pytest.mark.parametrize('layout', [LAYOUT, course_layout(front_x=-0.04, back_x=-0.05,
+                                                          sides=False)])
+def test_leader_recovered_from_every_face_for_many_poses(layout):
+    # the heading guess may be off by less than half the angle between two faces
+    spread = 0.7 if len(layout.faces) == 4 else 1.2
     rng = random.Random(3)
     for _ in range(200):
         x, y, yaw = rng.uniform(-8, 8), rng.uniform(-5, 5), rng.uniform(-math.pi, math.pi)
-        for face in LAYOUT.faces:
+        for face in layout.faces:
             plate = compose(leader_transform(x, y, yaw), face.transform)
-            guess = yaw + rng.uniform(-1.2, 1.2)
-            leader, seen = geo.leader_from_marker(plate[0], plate[1], LAYOUT, previous_yaw=guess)
+            guess = yaw + rng.uniform(-spread, spread)
+            leader, seen = geo.leader_from_marker(plate[0], plate[1], layout, previous_yaw=guess)
             assert seen is face
             assert leader.x == pytest.approx(x, abs=1e-9)
             assert leader.y == pytest.approx(y, abs=1e-9)

@@ -66,7 +66,8 @@ class MissionRun(unittest.TestCase):
         self.assertIn('caught up', final_reason)
         self.assertLessEqual(self.distance, 1.2 + 0.1)
         self.assertGreaterEqual(self.min_distance, MIN_CENTRE_DISTANCE, self.modes)
-        self.assertEqual(sorted(self.plates), ['leader_marker_back', 'leader_marker_front'])
+        self.assertEqual(sorted(self.plates), ['leader_marker_back', 'leader_marker_front',
+                                               'leader_marker_left', 'leader_marker_right'])
         if rospy.get_param('~expect') == 'search':
             lost = names.index('rotate_search')
             self.assertRegex(self.modes[lost][1], r'^(marker lost|no marker seen)',

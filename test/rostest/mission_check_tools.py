@@ -33,22 +33,24 @@ def wait_for(condition, what):
 
 
 class MissionTools(unittest.TestCase):
-    def test_marker_plates_attached_as_the_course(self):
+    def test_marker_plates_attached_as_the_layout(self):
         plates = {}
 
         def on_state(msg):
             plates.update({p.name: p for p in msg.plates})
         rospy.Subscriber('/world/state', WorldState, on_state)
-        wait_for(lambda: len(plates) == 2, 'two plates in /world/state')
-        for name, x, yaw in (('leader_marker_front', -0.04, 0.0),
-                             ('leader_marker_back', -0.05, math.pi)):
+        wait_for(lambda: len(plates) == 4, 'four plates in /world/state')
+        for name, x, y, yaw in (('leader_marker_front', 0.061, 0.0, 0.0),
+                                ('leader_marker_back', -0.189, 0.0, math.pi),
+                                ('leader_marker_left', -0.064, 0.125, math.pi / 2),
+                                ('leader_marker_right', -0.064, -0.125, -math.pi / 2)):
             plate = plates[name]
             self.assertEqual(plate.parent_frame, 'leader_tf/base_footprint')
             self.assertEqual((plate.dictionary, plate.marker_id), (0, 0))
             self.assertAlmostEqual(plate.size, 0.15)
             self.assertAlmostEqual(plate.border, 0.05)
             p, o = plate.offset.position, plate.offset.orientation
-            np.testing.assert_allclose((p.x, p.y, p.z), (x, 0.0, 0.30), atol=1e-9)
+            np.testing.assert_allclose((p.x, p.y, p.z), (x, y, 0.30), atol=1e-9)
             axes = rotation_matrix((o.x, o.y, o.z, o.w))
             np.testing.assert_allclose(axes[:, 2], (math.cos(yaw), math.sin(yaw), 0), atol=1e-9)
             np.testing.assert_allclose(axes[:, 1], (0, 0, 1), atol=1e-9)

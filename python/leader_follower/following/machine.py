@@ -42,7 +42,7 @@ class FollowerMachine:
         self.start_time = start_time
         self.tracker = LeaderTracker(p.tracker_gate, p.max_leader_speed,
                                      predict_limit=p.predict_limit)
-        self.trail = Trail(p.crumb_spacing, p.trail_reach)
+        self.trail = Trail(p.crumb_spacing, p.trail_reach, shortcut=p.trail_shortcut)
         self.last_stamp = None        # the latest detection stamp fed to the tracker
         self.last_goal = None         # last goal sent (follow or explore)
         self.last_goal_time = None

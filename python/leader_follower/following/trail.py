@@ -4,7 +4,10 @@ The goal lies on the path follower -> crumbs ahead of it -> leader, `distance` s
 measured along that path, and never more than `lookahead` along it from the follower: so
 the follower turns the corners the leader turned instead of cutting across them. Crumbs
 the follower has come within `reach` of are dropped with all before them (when the
-leader's path loops back past the follower, the loop is dropped too).
+leader's path loops back past the follower, the loop is dropped too). A later crumb within
+`shortcut` of the follower whose way along the trail is more than `detour` times longer than
+the straight line (the leader turned back and passed the follower, e.g. at a U-turn) also
+drops everything before it: the follower turns where it is instead of driving the loop.
 """
 import math
 
@@ -12,8 +15,9 @@ from leader_follower.goal_geometry import Pose2D
 
 
 class Trail:
-    def __init__(self, spacing=0.15, reach=0.35, max_length=40.0):
+    def __init__(self, spacing=0.15, reach=0.35, max_length=40.0, shortcut=0.9, detour=3.0):
         self.spacing, self.reach, self.max_length = spacing, reach, max_length
+        self.shortcut, self.detour = shortcut, detour
         self.points = []
 
     def __len__(self):
@@ -35,11 +39,21 @@ class Trail:
         return self.points[-1] if self.points else None
 
     def prune(self, follower):
-        """Drop the crumbs up to the last one the follower is within reach of."""
-        last = None
-        for i, (x, y) in enumerate(self.points):
-            if math.hypot(x - follower.x, y - follower.y) < self.reach:
+        """Drop the crumbs up to the last one the follower is within reach of, or that it
+        is within shortcut of while the trail's way there (from the crumb ahead of it) is a
+        detour."""
+        here, last = (follower.x, follower.y), None
+        for i, point in enumerate(self.points):
+            if math.dist(here, point) < self.reach:
                 last = i
+        start = self._nearest(follower)
+        along, previous = 0.0, here
+        for i in range(start, len(self.points)):
+            along += math.dist(previous, self.points[i])
+            previous = self.points[i]
+            gap = math.dist(here, previous)
+            if gap < self.shortcut and along > self.detour * max(gap, self.reach):
+                last = i if last is None else max(last, i)
         if last is not None:
             del self.points[:last + 1]
 

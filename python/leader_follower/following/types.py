@@ -36,6 +36,8 @@ class FollowerParams:
     max_leader_speed: float = 0.35      # m/s, the tracker's velocity bound
     crumb_spacing: float = 0.15         # m between two breadcrumbs of the leader's trail
     trail_reach: float = 0.35           # m, crumbs the follower came this close to are done
+    trail_shortcut: float = 0.9         # m, a crumb this close whose way along the trail is
+    #                                     over 3x longer (the leader came back past): done too
     lookahead: float = 2.0              # m along the trail, the farthest goal from the follower
     speed_lead: float = 1.5             # s: a moving leader's goal is this x its speed closer
     view_limit: float = 0.45            # rad off the camera axis: turn towards the leader

@@ -47,8 +47,11 @@ class FollowerNode:
         self.layout = course_layout(
             robot=private('leader', 'leader', where),
             height=private('marker_height', 0.30, where),
-            front_x=private('marker_front_x', -0.04, where),
-            back_x=private('marker_back_x', -0.05, where))
+            front_x=private('marker_front_x', 0.061, where),
+            back_x=private('marker_back_x', -0.189, where),
+            side_x=private('marker_side_x', -0.064, where),
+            side_y=private('marker_side_y', 0.125, where),
+            sides=private('marker_sides', True, where))
         if self.heading_source not in HEADING_SOURCES:
             raise ValueError('follower: ~heading_source = %r must be one of %s'
                              % (self.heading_source, ', '.join(HEADING_SOURCES)))
@@ -120,8 +123,8 @@ class FollowerNode:
         if marker is None or marker.header.stamp.to_sec() == self.detection_stamp:
             return
         translation, rotation = transform_parts(marker)
-        tracked = self.machine.last_leader if self.machine is not None else None
-        previous = tracked.yaw if tracked is not None else (
+        heading = self.machine.tracker.heading() if self.machine is not None else None
+        previous = heading if heading is not None else (
             self.leader.yaw if self.leader is not None else None)
         try:
             leader, _ = geo.leader_from_marker(translation, rotation, self.layout, previous)

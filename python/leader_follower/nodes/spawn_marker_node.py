@@ -1,4 +1,5 @@
-"""spawn_marker_on_robot: attaches the two ArUco plates to a robot via /world/attach_object."""
+"""spawn_marker_on_robot: attaches the ArUco plates (front, back and, with ~sides, left and
+right) to a robot via /world/attach_object."""
 import rospy
 from geometry_msgs.msg import Pose
 
@@ -30,8 +31,11 @@ class SpawnMarkerNode:
             size=private('size', 0.15, where),
             border_modules=private('border_modules', 2, where),
             height=private('height', 0.30, where),
-            front_x=private('front_x', -0.04, where),
-            back_x=private('back_x', -0.05, where))
+            front_x=private('front_x', 0.061, where),
+            back_x=private('back_x', -0.189, where),
+            side_x=private('side_x', -0.064, where),
+            side_y=private('side_y', 0.125, where),
+            sides=private('sides', True, where))
         self.service = private('service', '/world/attach_object', where)
         self.timeout = private('service_timeout', 30.0, where)
 
