@@ -452,9 +452,27 @@ def test_a_failed_explore_goal_is_sent_again_after_a_pause_without_mode_flips():
     assert of(out, SendGoal) and run.machine.mode == EXPLORE
 
 
-def test_a_near_leader_lost_is_searched_for_at_once_without_near_wait():
+def test_a_near_leader_lost_is_followed_along_the_trail_then_searched_for():
+    # e.g. gone behind a pillar or a door's edge 1.2 m ahead
     run = Run(near_wait=0.0)
-    settle(run, 1.0, Pose2D(1.2, 0.3, 0.0))
+    settle(run, 1.0, Pose2D(1.6, 0.3, 0.0))
+    out, t = [], 2.5
+    while run.machine.mode == DETECT_FOLLOW and t < 10.0:
+        out += run.step(t)
+        t += 0.1
+        if of(out, SendGoal):
+            break
+    goal = of(out, SendGoal)[-1].pose
+    assert distance(goal, Pose2D(1.6, 0.3, 0.0)) == pytest.approx(0.8, abs=0.05)
+    assert t - 2.4 == pytest.approx(1.5, abs=0.3) and run.machine.mode == DETECT_FOLLOW
+    run.nav = NAV_SUCCEEDED
+    change = of(run.step(t + 0.1), ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'at its end' in change.reason
+
+
+def test_a_near_leader_lost_at_the_trails_end_is_searched_for_at_once_without_near_wait():
+    run = Run(near_wait=0.0)
+    settle(run, 1.0, Pose2D(1.05, 0.3, 0.0))
     out, t = [], 2.5
     while run.machine.mode == DETECT_FOLLOW and t < 10.0:
         out += run.step(t)

@@ -5,12 +5,11 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   it. Too close: stand still, closer: back off. Within following distance and standing:
   turn to face the leader. Driving, the leader more than view_limit off the camera's axis
   and near: stop and turn towards it before the marker leaves the image. Marker lost: go
-  on towards the predicted leader for predict_limit, then, when it was farther than
-  view_turn_distance, to the trail's end (where the leader was last seen, facing where it
-  was heading); when the trail runs out, or after
+  on towards the predicted leader for predict_limit, then to the trail's end (where the
+  leader was last seen, facing where it was heading); when the trail runs out, or after
   lost_timeout without a detection, rotate_search; a leader lost within
-  view_turn_distance (turning on the spot, its marker edge-on) is faced (or backed away
-  from, when too near to see) and waited for near_wait first.
+  view_turn_distance with the trail's end at hand is faced (or backed away from, when too
+  near to see) and waited for near_wait first.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
 explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
@@ -240,11 +239,9 @@ class FollowerMachine:
             end = self.trail.end()
             short = p.following_distance if self.tracker.speed() < 0.05 else p.stop_distance
             goal = None
-            # lost within view_turn_distance, the leader is most likely still near its last
-            # spot (turning, or just out of the image): a search turn finds it sooner
-            far = self.last_leader is not None and \
-                geo.distance(follower, self.last_leader) > p.view_turn_distance
-            if end is not None and far:
+            # near or far: with a face towards every side, a lost leader has mostly gone
+            # behind something (a pillar, a door's edge, a corner), so the trail finds it
+            if end is not None:
                 seen = geo.Pose2D(end[0], end[1], self.tracker.heading())
                 goal = self.trail.goal(follower, seen, short, math.inf)
             if goal is not None and geo.distance(goal, follower) > p.trail_reach:
