@@ -32,8 +32,9 @@ goal_displacement: 0.1       # no new goal when it moved less than this (and the
 goal_heading_change: 0.35    #   less than this, rad) since the goal sent last
 min_goal_interval: 0.5       # at least this long between two goals to move_base
 search_speed: 0.9            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
-search_angle: 6.283185       # (rad) turn this far (one full turn), towards where the leader
-                             #   was heading, then explore towards /leader_goal
+search_angle: 3.1416         # (rad) turn this far (half a turn: past the side the leader
+                             #   was heading to, where it went), then explore towards
+                             #   /leader_goal while looking
 explore_timeout: 60.0        # explore's limit: then rotate_search again
 catch_up_distance: 0.9       # after the leader's tour: this close to the leader ends the run
                              #   (>= following_distance + goal_displacement); 0.1 m under
