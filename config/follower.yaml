@@ -1,9 +1,10 @@
 # follower: follows the leader's ArUco marker (modes detect_follow, rotate_search, explore,
 # stopped; see docs/mission.md). Distances in m between robot centres, times in s sim time.
 following_distance: 0.8      # goal on the leader's trail, this far (along it) short of the leader
-stop_distance: 0.5           # closer than this: cancel the goal and stand still
-backoff_distance: 0.4        # closer than this: back away at backoff_speed
-backoff_speed: 0.05          # (m/s)
+stop_distance: 0.65          # closer than this: cancel the goal and stand still (nearer
+                             #   than ~0.69 m the leader's back face leaves the image's top)
+backoff_distance: 0.6        # closer than this: back away at backoff_speed
+backoff_speed: 0.1           # (m/s)
 min_backoff_clearance: 0.15  # back away only with this much laser-free room behind the robot
 min_turn_clearance: 0.28     # turn in place (searching, facing the leader) only with no laser
                              #   return closer to the centre (Waffle circumscribed radius 0.25)
