@@ -110,6 +110,11 @@ def test_explore_at_the_leaders_room_goes_to_where_it_was_last_seen():
     run.follower = Pose2D(3.0, -3.5, 0.0)        # at the kitchen, the leader's goal
     assert run.machine._explore_goal(run.follower) == \
         follow_goal(run.follower, Pose2D(2.5, 0.0, 0.0), 0.8, 'line_of_sight')
+    # seen farther than lookahead: the line to it may cross walls, it watches from the room
+    run = Run(lookahead=2.0)
+    run.step(1.0, Pose2D(6.5, -3.5, 0.0))
+    run.follower = Pose2D(3.0, -3.5, 0.0)
+    assert run.machine._explore_goal(run.follower) is None
 
 
 def test_outlier_detection_sends_no_goal():

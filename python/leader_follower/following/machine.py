@@ -344,7 +344,9 @@ class FollowerMachine:
 
     def _explore_goal(self, follower):
         """Short of the leader's goal by following_distance, facing it; when the follower
-        is already there, short of where the leader was last seen; None when near both."""
+        is already there, short of where the leader was last seen if that is within
+        lookahead (farther, the straight line to it may cross walls: the follower watches
+        from the room instead); None when near both."""
         x, y, _, qx, qy, qz, qw = self.last_room.pose
         room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
         if follower is None:
@@ -354,7 +356,7 @@ class FollowerMachine:
         if geo.distance(follower, room) > near:
             return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
         seen = self.last_leader
-        if seen is not None and geo.distance(follower, seen) > near:
+        if seen is not None and near < geo.distance(follower, seen) <= p.lookahead:
             return geo.follow_goal(follower, seen, p.following_distance, 'line_of_sight')
         return None
 
