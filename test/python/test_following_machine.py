@@ -141,6 +141,16 @@ def test_too_close_stops_and_closer_backs_off():
     assert run.machine.mode == DETECT_FOLLOW
 
 
+def test_too_close_it_keeps_facing_a_leader_that_passes_beside_it():
+    run = Run()
+    out = settle(run, 1.0, Pose2D(0.35, 0.3, math.pi))      # coming back, 0.46 m off its left
+    turn = of(out, Velocity)[-1]
+    assert turn.linear == 0.0 and turn.angular > 0.5
+    out = settle(run, 3.0, Pose2D(-0.1, 0.4, math.pi))      # now beside it, behind its axis
+    assert of(out, Velocity)[-1].angular == pytest.approx(1.2)   # max_turn_speed
+    assert run.machine.mode == DETECT_FOLLOW
+
+
 def test_standing_it_turns_to_face_the_leader_then_stops_turning():
     run = Run()
     out = run.step(1.0, Pose2D(0.8 * math.cos(0.5), 0.8 * math.sin(0.5), 0.0))

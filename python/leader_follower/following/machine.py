@@ -2,7 +2,8 @@
 
 detect_follow: every accepted detection feeds the tracker and the trail; the goal lies on
   the leader's trail, following_distance short of it (at most lookahead ahead), facing
-  it. Too close: stand still, closer: back off. Within following distance and standing:
+  it. Too close: stand still, closer: back off, both turning to face the leader. Within
+  following distance and standing:
   turn to face the leader. Driving, the leader more than view_limit off the camera's axis
   and near: stop and turn towards it before the marker leaves the image. Marker lost: go
   on towards the predicted leader for predict_limit, then to the trail's end (where the
@@ -167,10 +168,16 @@ class FollowerMachine:
         p, follower = self.params, inputs.follower
         if gap < p.stop_distance:
             self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
-            self._turning = False
             backing = gap < p.backoff_distance and (
                 inputs.rear_clearance is None or inputs.rear_clearance >= p.min_backoff_clearance)
-            self._out.append(Velocity(-p.backoff_speed if backing else 0.0, 0.0))
+            # keep facing it: a leader that turned back and passes beside the follower is
+            # then still in view (or soon again) when it has gone by
+            error = viewing.bearing_error(follower, leader)
+            turn = 0.0
+            if viewing.needs_turn(error, p.face_tolerance) and not self._turn_blocked(inputs):
+                turn = viewing.turn_rate(error, p.turn_gain, p.max_turn_speed)
+            self._turning = False
+            self._out.append(Velocity(-p.backoff_speed if backing else 0.0, turn))
             return
         if gap <= p.following_distance + p.goal_displacement:
             if inputs.nav != NAV_ACTIVE:
