@@ -494,3 +494,31 @@ def test_a_near_leader_lost_at_the_trails_end_is_searched_for_at_once_without_ne
         t += 0.1
     assert not of(out, SendGoal) and run.machine.mode == ROTATE_SEARCH
     assert t - 2.4 == pytest.approx(1.5, abs=0.3)
+
+
+def test_explore_goes_first_where_the_leader_was_heading_then_to_its_room():
+    run = Run(lookahead=2.0)
+    _, t = drive(run, 1.0, 6.0)                  # east along y = 0, last seen near x = 3
+    seen = run.machine.last_leader
+    while run.machine.mode == DETECT_FOLLOW:
+        t += 0.1
+        run.step(t)
+        run.nav = NAV_SUCCEEDED if run.nav == NAV_ACTIVE else run.nav
+    now, out = rotate_full_turn(run, t)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'where the leader was heading' in change.reason
+    via = of(out, SendGoal)[0].pose
+    assert (via.x, via.y) == pytest.approx((seen.x + 2.0, 0.0), abs=0.1)
+    assert not of(run.step(now + 0.1), SendGoal)         # driving there
+    run.nav = NAV_FAILED                                  # e.g. that spot is in a wall
+    out = run.step(now + 0.2)
+    assert 'could not reach where the leader was heading' in of(out, Note)[0].text
+    room = of(out, SendGoal)[0].pose
+    assert distance(room, Pose2D(3.0, -3.5, 0.0)) == pytest.approx(0.8)
+    assert run.machine.mode == EXPLORE
+    run.nav = NAV_SUCCEEDED
+    change = of(run.step(now + 5.0), ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'reached room kitchen' in change.reason
+    now, out = rotate_full_turn(run, now + 5.0)            # no second heading spot
+    assert of(out, ModeChange)[0].mode == EXPLORE and 'heading' not in \
+        of(out, ModeChange)[0].reason

@@ -13,8 +13,9 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   near to see) and waited for near_wait first.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
-explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
-  or explore_timeout: rotate_search again.
+explore: first to lookahead beyond where the leader was last seen along its heading (once
+  per loss), then to the leader's current goal (/leader_goal), while looking; reached,
+  failed or explore_timeout: rotate_search again.
 stopped: the tour ended and the follower caught up (or searched the last room in vain).
 A fresh detection returns to detect_follow from any mode at once. step() never blocks:
 time comes in with the inputs, so a unit test drives it with a fake clock.
@@ -55,6 +56,8 @@ class FollowerMachine:
         self._last_note = None
         self.end_time = None          # when the tour's end was first seen
         self._to_trail_end = False    # the lost follower's goal is the trail's end
+        self._via = None              # explore's first goal: where the leader was heading
+        self._via_used = False        # that goal was tried since the last detection
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
@@ -128,7 +131,7 @@ class FollowerMachine:
 
     def _seen(self, inputs, ended):
         follower = inputs.follower
-        self._to_trail_end, self._last_note = False, None
+        self._to_trail_end, self._last_note, self._via_used = False, None, False
         if self.mode != DETECT_FOLLOW:
             age = detection_age(inputs.detection_stamp, inputs.now)
             if self.mode == ROTATE_SEARCH:
@@ -337,10 +340,31 @@ class FollowerMachine:
             self._search_again(inputs, 'no marker after rotate&search at room %s'
                                % self.last_room.room)
             return
-        self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
-                    % (how, self.last_room.room))
-        self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
+        self._via = self._heading_spot(inputs.follower)
+        if self._via is not None:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
+                        'where the leader was heading, then to room %s'
+                        % (how, self._via.x, self._via.y, self.last_room.room))
+            self._send(self._via, inputs.now, 'explore where the leader was heading')
+        else:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
+                        % (how, self.last_room.room))
+            self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _heading_spot(self, follower):
+        """lookahead beyond where the leader was last seen along its heading (a search that
+        starts the way the leader went, so that the way to its room is the leader's way
+        too), once per loss; None when unknown or near."""
+        seen, heading = self.last_leader, self.tracker.heading()
+        if self._via_used or seen is None or heading is None or follower is None:
+            return None
+        self._via_used = True
+        d = self.params.lookahead
+        spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
+                          heading)
+        near = self.params.following_distance + self.params.goal_displacement
+        return spot if geo.distance(follower, spot) > near else None
 
     def _search_again(self, inputs, why):
         text = why + ': searching again'
@@ -369,6 +393,22 @@ class FollowerMachine:
 
     def _explore(self, inputs, ended):
         room = self.last_room.room
+        if self._via is not None and self.last_room == self.explored_room and \
+                inputs.now - self.explore_start <= self.params.explore_timeout:
+            if inputs.nav == NAV_ACTIVE:
+                return
+            how = 'reached' if inputs.nav == NAV_SUCCEEDED else 'could not reach'
+            self._via = None
+            goal = self._explore_goal(inputs.follower)
+            if goal is None:
+                self._start_search(inputs, '%s where the leader was heading, near room %s'
+                                   % (how, room))
+            else:
+                self._out.append(Note('explore: %s where the leader was heading: driving to '
+                                      'room %s' % (how, room)))
+                self._send(goal, inputs.now, 'explore to room %s' % room)
+            return
+        self._via = None
         if self.last_room != self.explored_room:
             self.explored_room, self.explore_start = self.last_room, inputs.now
             self._failed_at = None
