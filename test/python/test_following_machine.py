@@ -330,6 +330,18 @@ def test_robot_that_cannot_turn_still_ends_the_search_on_time():
     assert 'turned only 0.00 rad' in of(out, ModeChange)[0].reason
 
 
+def test_a_search_turn_that_does_not_turn_gives_up_after_two_seconds():
+    run = Run()                                  # move_base refuses the turn: the yaw stays
+    run.step(3.5)
+    out, t = [], 3.5
+    while run.machine.mode == ROTATE_SEARCH and t < 20.0:
+        t += 0.1
+        out = run.step(t)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'turned only 0.00 rad in 2.' in change.reason
+    assert t - 3.5 == pytest.approx(2.0, abs=0.15)
+
+
 def test_explore_when_already_near_the_room_searches_there():
     run = Run()
     run.follower = Pose2D(2.5, -3.0, 0.0)

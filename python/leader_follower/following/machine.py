@@ -33,6 +33,7 @@ from leader_follower.freshness import detection_age, is_fresh
 from leader_follower.transforms import normalize_angle, yaw_of
 
 EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
 
 
 class FollowerMachine:
@@ -315,15 +316,17 @@ class FollowerMachine:
         self._search = [start, turned, previous, direction]
         time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
         timed_out = inputs.now - start >= time_limit
+        # move_base refuses a turn whose swept footprint is not clear (e.g. in a corner)
+        stalled = inputs.now - start >= SEARCH_STALL and turned < 0.1
         blocked = self._turn_blocked(inputs)
-        if turned < p.search_angle and not timed_out and not blocked:
+        if turned < p.search_angle and not timed_out and not blocked and not stalled:
             self._out.append(Velocity(0.0, direction * p.search_speed))
             return
         self._out.append(Velocity(0.0, 0.0))
         if blocked:
             how = 'could not turn in place (an obstacle %.2f m from the centre) after %.2f rad' \
                 % (inputs.turn_clearance, turned)
-        elif timed_out:
+        elif timed_out or stalled:
             how = 'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
         else:
             how = 'turned %.2f rad' % turned
