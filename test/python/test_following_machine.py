@@ -475,8 +475,10 @@ def test_a_failed_explore_goal_is_sent_again_after_a_pause_without_mode_flips():
         out += run.step(now + 0.1 * k)
     assert not of(out, ModeChange) and 'trying again' in of(out, Note)[0].text
     assert not of(out, SendGoal)
+    assert set(of(out, Velocity)) == {Velocity(-0.05, 0.0)}   # backs away meanwhile
     out = run.step(now + 2.2)
     assert of(out, SendGoal) and run.machine.mode == EXPLORE
+    assert of(out, Velocity) == [Velocity(0.0, 0.0)]
 
 
 def test_a_near_leader_lost_is_followed_along_the_trail_then_searched_for():

@@ -429,12 +429,19 @@ class FollowerMachine:
                                '%.0f s' % (room, self.params.explore_timeout))
         elif inputs.nav in (NAV_FAILED, NAV_IDLE):
             # move_base refused or gave up (e.g. the follower is pressed against an
-            # obstacle): send the goal again after a pause rather than flip modes each tick
+            # obstacle: "start is in an obstacle"): back away during a pause, with room
+            # behind, then send the goal again, rather than flip modes each tick
+            p = self.params
+            clear = inputs.rear_clearance is None or \
+                inputs.rear_clearance >= p.min_backoff_clearance
             if self._failed_at is None:
                 self._failed_at = inputs.now
-                self._out.append(Note('explore goal to room %s failed: trying again in %.0f s'
-                                      % (room, EXPLORE_RETRY)))
-            elif inputs.now - self._failed_at >= EXPLORE_RETRY:
+                self._out.append(Note('explore goal to room %s failed: backing away and trying '
+                                      'again in %.0f s' % (room, EXPLORE_RETRY)))
+            if inputs.now - self._failed_at < EXPLORE_RETRY:
+                self._out.append(Velocity(-p.backoff_speed if clear else 0.0, 0.0))
+            else:
+                self._out.append(Velocity(0.0, 0.0))
                 self._failed_at = None
                 goal = self._explore_goal(inputs.follower)
                 if goal is None:
