@@ -1,9 +1,10 @@
 # follower: follows the leader's ArUco marker (modes detect_follow, rotate_search, explore,
 # stopped; see docs/mission.md). Distances in m between robot centres, times in s sim time.
 following_distance: 0.8      # goal on the leader's trail, this far (along it) short of the leader
-stop_distance: 0.5           # closer than this: cancel the goal and stand still
-backoff_distance: 0.4        # closer than this: back away at backoff_speed
-backoff_speed: 0.05          # (m/s)
+stop_distance: 0.65          # closer than this: cancel the goal and stand still (nearer
+                             #   than ~0.69 m the leader's back face leaves the image's top)
+backoff_distance: 0.6        # closer than this: back away at backoff_speed
+backoff_speed: 0.1           # (m/s)
 min_backoff_clearance: 0.15  # back away only with this much laser-free room behind the robot
 min_turn_clearance: 0.28     # turn in place (searching, facing the leader) only with no laser
                              #   return closer to the centre (Waffle circumscribed radius 0.25)
@@ -17,6 +18,8 @@ tracker_gate: 0.5            # a detection farther than this (+ max_leader_speed
 max_leader_speed: 0.35       #   prediction is an outlier; (m/s) the tracker's speed bound
 crumb_spacing: 0.15          # breadcrumbs of the leader's trail at least this far apart
 trail_reach: 0.35            # crumbs the follower came this close to are done
+trail_shortcut: 0.9          # and crumbs this close whose way along the trail is over 3x
+                             #   longer (the leader turned back past the follower)
 lookahead: 2.0               # the goal at most this far along the trail from the follower
 speed_lead: 0.0              # (s) a moving leader's goal is this x its speed closer (move_base
                              #   slows down near its goal; at least stop_distance + displacement)
@@ -30,8 +33,9 @@ goal_displacement: 0.1       # no new goal when it moved less than this (and the
 goal_heading_change: 0.35    #   less than this, rad) since the goal sent last
 min_goal_interval: 0.5       # at least this long between two goals to move_base
 search_speed: 0.9            # (rad/s) rotate&search turn rate, at most 1.82 (the Waffle)
-search_angle: 6.283185       # (rad) turn this far (one full turn), towards where the leader
-                             #   was heading, then explore towards /leader_goal
+search_angle: 3.1416         # (rad) turn this far (half a turn: past the side the leader
+                             #   was heading to, where it went), then explore towards
+                             #   /leader_goal while looking
 explore_timeout: 60.0        # explore's limit: then rotate_search again
 catch_up_distance: 0.9       # after the leader's tour: this close to the leader ends the run
                              #   (>= following_distance + goal_displacement); 0.1 m under
@@ -53,9 +57,10 @@ rate: 10.0                   # (Hz, sim time) state machine ticks
 scan_topic: /follower/scan   # laser for the turn/back-off clearance checks; '' disables them
 server_timeout: 30.0         # wait this long for move_base at start (then goals wait)
 leader: leader               # the robot that carries the marker
-# marker_height, marker_front_x, marker_back_x (m): where the marker sits on the leader's
-#   base_footprint; default the course marker's (leader_follower._core.course_marker), as
-#   spawn_marker_on_robot attaches it. Set them only together with its height/front_x/back_x.
+# marker_height, marker_front_x, marker_back_x, marker_sides, marker_side_x, marker_side_y
+#   (m, bool): where the marker's faces sit on the leader's base_footprint; default the course
+#   marker's (leader_follower._core.course_marker), as spawn_marker_on_robot attaches it. Set
+#   them only together with its height, front_x, back_x, sides, side_x, side_y.
 goal_timeout: 60.0           # (s, sim time) a move_base goal still active after this long is
                              #   cancelled and counts as failed (the machine sends another or
                              #   changes mode); 0: no limit

@@ -49,6 +49,9 @@ void defineCourseMarker(py::module_ m) {
   m.attr("height") = c::kHeight;
   m.attr("front_x") = c::kFrontX;
   m.attr("back_x") = c::kBackX;
+  m.attr("sides") = c::kSides;
+  m.attr("side_x") = c::kSideX;
+  m.attr("side_y") = c::kSideY;
 }
 
 }  // namespace

@@ -110,6 +110,11 @@ def test_explore_at_the_leaders_room_goes_to_where_it_was_last_seen():
     run.follower = Pose2D(3.0, -3.5, 0.0)        # at the kitchen, the leader's goal
     assert run.machine._explore_goal(run.follower) == \
         follow_goal(run.follower, Pose2D(2.5, 0.0, 0.0), 0.8, 'line_of_sight')
+    # seen farther than lookahead: the line to it may cross walls, it watches from the room
+    run = Run(lookahead=2.0)
+    run.step(1.0, Pose2D(6.5, -3.5, 0.0))
+    run.follower = Pose2D(3.0, -3.5, 0.0)
+    assert run.machine._explore_goal(run.follower) is None
 
 
 def test_outlier_detection_sends_no_goal():
@@ -133,6 +138,16 @@ def test_too_close_stops_and_closer_backs_off():
     assert of(out, CancelGoal) and of(out, Velocity)[-1] == Velocity(0.0, 0.0)
     out = settle(run, 4.0, Pose2D(0.3, 0.0, 0.0))
     assert of(out, Velocity)[-1] == Velocity(-0.05, 0.0)
+    assert run.machine.mode == DETECT_FOLLOW
+
+
+def test_too_close_it_keeps_facing_a_leader_that_passes_beside_it():
+    run = Run()
+    out = settle(run, 1.0, Pose2D(0.35, 0.3, math.pi))      # coming back, 0.46 m off its left
+    turn = of(out, Velocity)[-1]
+    assert turn.linear == 0.0 and turn.angular > 0.5
+    out = settle(run, 3.0, Pose2D(-0.1, 0.4, math.pi))      # now beside it, behind its axis
+    assert of(out, Velocity)[-1].angular == pytest.approx(1.2)   # max_turn_speed
     assert run.machine.mode == DETECT_FOLLOW
 
 
@@ -315,6 +330,18 @@ def test_robot_that_cannot_turn_still_ends_the_search_on_time():
     assert 'turned only 0.00 rad' in of(out, ModeChange)[0].reason
 
 
+def test_a_search_turn_that_does_not_turn_gives_up_after_two_seconds():
+    run = Run()                                  # move_base refuses the turn: the yaw stays
+    run.step(3.5)
+    out, t = [], 3.5
+    while run.machine.mode == ROTATE_SEARCH and t < 20.0:
+        t += 0.1
+        out = run.step(t)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'turned only 0.00 rad in 2.' in change.reason
+    assert t - 3.5 == pytest.approx(2.0, abs=0.15)
+
+
 def test_explore_when_already_near_the_room_searches_there():
     run = Run()
     run.follower = Pose2D(2.5, -3.0, 0.0)
@@ -448,16 +475,64 @@ def test_a_failed_explore_goal_is_sent_again_after_a_pause_without_mode_flips():
         out += run.step(now + 0.1 * k)
     assert not of(out, ModeChange) and 'trying again' in of(out, Note)[0].text
     assert not of(out, SendGoal)
+    assert set(of(out, Velocity)) == {Velocity(-0.05, 0.0)}   # backs away meanwhile
     out = run.step(now + 2.2)
     assert of(out, SendGoal) and run.machine.mode == EXPLORE
+    assert of(out, Velocity) == [Velocity(0.0, 0.0)]
 
 
-def test_a_near_leader_lost_is_searched_for_at_once_without_near_wait():
+def test_a_near_leader_lost_is_followed_along_the_trail_then_searched_for():
+    # e.g. gone behind a pillar or a door's edge 1.2 m ahead
     run = Run(near_wait=0.0)
-    settle(run, 1.0, Pose2D(1.2, 0.3, 0.0))
+    settle(run, 1.0, Pose2D(1.6, 0.3, 0.0))
+    out, t = [], 2.5
+    while run.machine.mode == DETECT_FOLLOW and t < 10.0:
+        out += run.step(t)
+        t += 0.1
+        if of(out, SendGoal):
+            break
+    goal = of(out, SendGoal)[-1].pose
+    assert distance(goal, Pose2D(1.6, 0.3, 0.0)) == pytest.approx(0.8, abs=0.05)
+    assert t - 2.4 == pytest.approx(1.5, abs=0.3) and run.machine.mode == DETECT_FOLLOW
+    run.nav = NAV_SUCCEEDED
+    change = of(run.step(t + 0.1), ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'at its end' in change.reason
+
+
+def test_a_near_leader_lost_at_the_trails_end_is_searched_for_at_once_without_near_wait():
+    run = Run(near_wait=0.0)
+    settle(run, 1.0, Pose2D(1.05, 0.3, 0.0))
     out, t = [], 2.5
     while run.machine.mode == DETECT_FOLLOW and t < 10.0:
         out += run.step(t)
         t += 0.1
     assert not of(out, SendGoal) and run.machine.mode == ROTATE_SEARCH
     assert t - 2.4 == pytest.approx(1.5, abs=0.3)
+
+
+def test_explore_goes_first_where_the_leader_was_heading_then_to_its_room():
+    run = Run(lookahead=2.0)
+    _, t = drive(run, 1.0, 6.0)                  # east along y = 0, last seen near x = 3
+    seen = run.machine.last_leader
+    while run.machine.mode == DETECT_FOLLOW:
+        t += 0.1
+        run.step(t)
+        run.nav = NAV_SUCCEEDED if run.nav == NAV_ACTIVE else run.nav
+    now, out = rotate_full_turn(run, t)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'where the leader was heading' in change.reason
+    via = of(out, SendGoal)[0].pose
+    assert (via.x, via.y) == pytest.approx((seen.x + 2.0, 0.0), abs=0.1)
+    assert not of(run.step(now + 0.1), SendGoal)         # driving there
+    run.nav = NAV_FAILED                                  # e.g. that spot is in a wall
+    out = run.step(now + 0.2)
+    assert 'could not reach where the leader was heading' in of(out, Note)[0].text
+    room = of(out, SendGoal)[0].pose
+    assert distance(room, Pose2D(3.0, -3.5, 0.0)) == pytest.approx(0.8)
+    assert run.machine.mode == EXPLORE
+    run.nav = NAV_SUCCEEDED
+    change = of(run.step(now + 5.0), ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'reached room kitchen' in change.reason
+    now, out = rotate_full_turn(run, now + 5.0)            # no second heading spot
+    assert of(out, ModeChange)[0].mode == EXPLORE and 'heading' not in \
+        of(out, ModeChange)[0].reason

@@ -34,14 +34,14 @@ def wait_for(condition, what):
 
 
 class MissionTools(unittest.TestCase):
-    def test_marker_plates_attached_as_the_course(self):
+    def test_marker_plates_attached_as_the_layout(self):
         plates = {}
 
         def on_state(msg):
             plates.update({p.name: p for p in msg.plates})
         rospy.Subscriber('/world/state', WorldState, on_state)
-        wait_for(lambda: len(plates) == 2, 'two plates in /world/state')
         layout = course_layout()
+        wait_for(lambda: len(plates) == len(layout.faces), 'the plates in /world/state')
         for face in layout.faces:
             plate, yaw = plates[face.name], face.yaw
             self.assertEqual(plate.parent_frame, 'leader_tf/base_footprint')

@@ -2,19 +2,20 @@
 
 detect_follow: every accepted detection feeds the tracker and the trail; the goal lies on
   the leader's trail, following_distance short of it (at most lookahead ahead), facing
-  it. Too close: stand still, closer: back off. Within following distance and standing:
+  it. Too close: stand still, closer: back off, both turning to face the leader. Within
+  following distance and standing:
   turn to face the leader. Driving, the leader more than view_limit off the camera's axis
   and near: stop and turn towards it before the marker leaves the image. Marker lost: go
-  on towards the predicted leader for predict_limit, then, when it was farther than
-  view_turn_distance, to the trail's end (where the leader was last seen, facing where it
-  was heading); when the trail runs out, or after
+  on towards the predicted leader for predict_limit, then to the trail's end (where the
+  leader was last seen, facing where it was heading); when the trail runs out, or after
   lost_timeout without a detection, rotate_search; a leader lost within
-  view_turn_distance (turning on the spot, its marker edge-on) is faced (or backed away
-  from, when too near to see) and waited for near_wait first.
+  view_turn_distance with the trail's end at hand is faced (or backed away from, when too
+  near to see) and waited for near_wait first.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
-explore: drive to the leader's current goal (/leader_goal) while looking; reached, failed
-  or explore_timeout: rotate_search again.
+explore: first to lookahead beyond where the leader was last seen along its heading (once
+  per loss), then to the leader's current goal (/leader_goal), while looking; reached,
+  failed or explore_timeout: rotate_search again.
 stopped: the tour ended and the follower caught up (or searched the last room in vain).
 A fresh detection returns to detect_follow from any mode at once. step() never blocks:
 time comes in with the inputs, so a unit test drives it with a fake clock.
@@ -32,6 +33,7 @@ from leader_follower.freshness import detection_age, is_fresh
 from leader_follower.transforms import normalize_angle, yaw_of
 
 EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
 
 
 class FollowerMachine:
@@ -42,7 +44,7 @@ class FollowerMachine:
         self.start_time = start_time
         self.tracker = LeaderTracker(p.tracker_gate, p.max_leader_speed,
                                      predict_limit=p.predict_limit)
-        self.trail = Trail(p.crumb_spacing, p.trail_reach)
+        self.trail = Trail(p.crumb_spacing, p.trail_reach, shortcut=p.trail_shortcut)
         self.last_stamp = None        # the latest detection stamp fed to the tracker
         self.last_goal = None         # last goal sent (follow or explore)
         self.last_goal_time = None
@@ -55,6 +57,8 @@ class FollowerMachine:
         self._last_note = None
         self.end_time = None          # when the tour's end was first seen
         self._to_trail_end = False    # the lost follower's goal is the trail's end
+        self._via = None              # explore's first goal: where the leader was heading
+        self._via_used = False        # that goal was tried since the last detection
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
@@ -128,7 +132,7 @@ class FollowerMachine:
 
     def _seen(self, inputs, ended):
         follower = inputs.follower
-        self._to_trail_end, self._last_note = False, None
+        self._to_trail_end, self._last_note, self._via_used = False, None, False
         if self.mode != DETECT_FOLLOW:
             age = detection_age(inputs.detection_stamp, inputs.now)
             if self.mode == ROTATE_SEARCH:
@@ -168,10 +172,16 @@ class FollowerMachine:
         p, follower = self.params, inputs.follower
         if gap < p.stop_distance:
             self._cancel(inputs.nav, 'too close to the leader (%.2f m)' % gap)
-            self._turning = False
             backing = gap < p.backoff_distance and (
                 inputs.rear_clearance is None or inputs.rear_clearance >= p.min_backoff_clearance)
-            self._out.append(Velocity(-p.backoff_speed if backing else 0.0, 0.0))
+            # keep facing it: a leader that turned back and passes beside the follower is
+            # then still in view (or soon again) when it has gone by
+            error = viewing.bearing_error(follower, leader)
+            turn = 0.0
+            if viewing.needs_turn(error, p.face_tolerance) and not self._turn_blocked(inputs):
+                turn = viewing.turn_rate(error, p.turn_gain, p.max_turn_speed)
+            self._turning = False
+            self._out.append(Velocity(-p.backoff_speed if backing else 0.0, turn))
             return
         if gap <= p.following_distance + p.goal_displacement:
             if inputs.nav != NAV_ACTIVE:
@@ -240,11 +250,9 @@ class FollowerMachine:
             end = self.trail.end()
             short = p.following_distance if self.tracker.speed() < 0.05 else p.stop_distance
             goal = None
-            # lost within view_turn_distance, the leader is most likely still near its last
-            # spot (turning, or just out of the image): a search turn finds it sooner
-            far = self.last_leader is not None and \
-                geo.distance(follower, self.last_leader) > p.view_turn_distance
-            if end is not None and far:
+            # near or far: with a face towards every side, a lost leader has mostly gone
+            # behind something (a pillar, a door's edge, a corner), so the trail finds it
+            if end is not None:
                 seen = geo.Pose2D(end[0], end[1], self.tracker.heading())
                 goal = self.trail.goal(follower, seen, short, math.inf)
             if goal is not None and geo.distance(goal, follower) > p.trail_reach:
@@ -308,15 +316,17 @@ class FollowerMachine:
         self._search = [start, turned, previous, direction]
         time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
         timed_out = inputs.now - start >= time_limit
+        # move_base refuses a turn whose swept footprint is not clear (e.g. in a corner)
+        stalled = inputs.now - start >= SEARCH_STALL and turned < 0.1
         blocked = self._turn_blocked(inputs)
-        if turned < p.search_angle and not timed_out and not blocked:
+        if turned < p.search_angle and not timed_out and not blocked and not stalled:
             self._out.append(Velocity(0.0, direction * p.search_speed))
             return
         self._out.append(Velocity(0.0, 0.0))
         if blocked:
             how = 'could not turn in place (an obstacle %.2f m from the centre) after %.2f rad' \
                 % (inputs.turn_clearance, turned)
-        elif timed_out:
+        elif timed_out or stalled:
             how = 'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
         else:
             how = 'turned %.2f rad' % turned
@@ -333,10 +343,31 @@ class FollowerMachine:
             self._search_again(inputs, 'no marker after rotate&search at room %s'
                                % self.last_room.room)
             return
-        self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
-                    % (how, self.last_room.room))
-        self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
+        self._via = self._heading_spot(inputs.follower)
+        if self._via is not None:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
+                        'where the leader was heading, then to room %s'
+                        % (how, self._via.x, self._via.y, self.last_room.room))
+            self._send(self._via, inputs.now, 'explore where the leader was heading')
+        else:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
+                        % (how, self.last_room.room))
+            self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _heading_spot(self, follower):
+        """lookahead beyond where the leader was last seen along its heading (a search that
+        starts the way the leader went, so that the way to its room is the leader's way
+        too), once per loss; None when unknown or near."""
+        seen, heading = self.last_leader, self.tracker.heading()
+        if self._via_used or seen is None or heading is None or follower is None:
+            return None
+        self._via_used = True
+        d = self.params.lookahead
+        spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
+                          heading)
+        near = self.params.following_distance + self.params.goal_displacement
+        return spot if geo.distance(follower, spot) > near else None
 
     def _search_again(self, inputs, why):
         text = why + ': searching again'
@@ -347,7 +378,9 @@ class FollowerMachine:
 
     def _explore_goal(self, follower):
         """Short of the leader's goal by following_distance, facing it; when the follower
-        is already there, short of where the leader was last seen; None when near both."""
+        is already there, short of where the leader was last seen if that is within
+        lookahead (farther, the straight line to it may cross walls: the follower watches
+        from the room instead); None when near both."""
         x, y, _, qx, qy, qz, qw = self.last_room.pose
         room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
         if follower is None:
@@ -357,12 +390,28 @@ class FollowerMachine:
         if geo.distance(follower, room) > near:
             return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
         seen = self.last_leader
-        if seen is not None and geo.distance(follower, seen) > near:
+        if seen is not None and near < geo.distance(follower, seen) <= p.lookahead:
             return geo.follow_goal(follower, seen, p.following_distance, 'line_of_sight')
         return None
 
     def _explore(self, inputs, ended):
         room = self.last_room.room
+        if self._via is not None and self.last_room == self.explored_room and \
+                inputs.now - self.explore_start <= self.params.explore_timeout:
+            if inputs.nav == NAV_ACTIVE:
+                return
+            how = 'reached' if inputs.nav == NAV_SUCCEEDED else 'could not reach'
+            self._via = None
+            goal = self._explore_goal(inputs.follower)
+            if goal is None:
+                self._start_search(inputs, '%s where the leader was heading, near room %s'
+                                   % (how, room))
+            else:
+                self._out.append(Note('explore: %s where the leader was heading: driving to '
+                                      'room %s' % (how, room)))
+                self._send(goal, inputs.now, 'explore to room %s' % room)
+            return
+        self._via = None
         if self.last_room != self.explored_room:
             self.explored_room, self.explore_start = self.last_room, inputs.now
             self._failed_at = None
@@ -380,12 +429,19 @@ class FollowerMachine:
                                '%.0f s' % (room, self.params.explore_timeout))
         elif inputs.nav in (NAV_FAILED, NAV_IDLE):
             # move_base refused or gave up (e.g. the follower is pressed against an
-            # obstacle): send the goal again after a pause rather than flip modes each tick
+            # obstacle: "start is in an obstacle"): back away during a pause, with room
+            # behind, then send the goal again, rather than flip modes each tick
+            p = self.params
+            clear = inputs.rear_clearance is None or \
+                inputs.rear_clearance >= p.min_backoff_clearance
             if self._failed_at is None:
                 self._failed_at = inputs.now
-                self._out.append(Note('explore goal to room %s failed: trying again in %.0f s'
-                                      % (room, EXPLORE_RETRY)))
-            elif inputs.now - self._failed_at >= EXPLORE_RETRY:
+                self._out.append(Note('explore goal to room %s failed: backing away and trying '
+                                      'again in %.0f s' % (room, EXPLORE_RETRY)))
+            if inputs.now - self._failed_at < EXPLORE_RETRY:
+                self._out.append(Velocity(-p.backoff_speed if clear else 0.0, 0.0))
+            else:
+                self._out.append(Velocity(0.0, 0.0))
                 self._failed_at = None
                 goal = self._explore_goal(inputs.follower)
                 if goal is None:

@@ -57,7 +57,10 @@ class FollowerNode:
             robot=private('leader', 'leader', where),
             height=private('marker_height', course_marker.height, where),
             front_x=private('marker_front_x', course_marker.front_x, where),
-            back_x=private('marker_back_x', course_marker.back_x, where))
+            back_x=private('marker_back_x', course_marker.back_x, where),
+            side_x=private('marker_side_x', course_marker.side_x, where),
+            side_y=private('marker_side_y', course_marker.side_y, where),
+            sides=private('marker_sides', course_marker.sides, where))
         if self.heading_source not in HEADING_SOURCES:
             raise ValueError('follower: ~heading_source = %r must be one of %s'
                              % (self.heading_source, ', '.join(HEADING_SOURCES)))
@@ -155,8 +158,8 @@ class FollowerNode:
         if marker is None or marker.header.stamp.to_sec() == self.detection_stamp:
             return
         translation, rotation = transform_parts(marker)
-        tracked = self.machine.last_leader if self.machine is not None else None
-        previous = tracked.yaw if tracked is not None else (
+        heading = self.machine.tracker.heading() if self.machine is not None else None
+        previous = heading if heading is not None else (
             self.leader.yaw if self.leader is not None else None)
         try:
             leader, _ = geo.leader_from_marker(translation, rotation, self.layout, previous)

@@ -1,8 +1,9 @@
-"""spawn_marker_on_robot: attaches the two ArUco plates to a robot via /world/attach_object,
-then stays up (~stay_up) so that a launch that respawns it does not start it again. A new
-instance (after a crash) keeps the plates it finds attached: /world/attach_object refuses
-a name already attached, and a plate of that name in /world/state with the same parent
-frame counts as done, so the marker is never doubled nor taken off."""
+"""spawn_marker_on_robot: attaches the ArUco plates (front, back and, with ~sides, left and
+right) to a robot via /world/attach_object, then stays up (~stay_up) so that a launch that
+respawns it does not start it again. A new instance (after a crash) keeps the plates it
+finds attached: /world/attach_object refuses a name already attached, and a plate of that
+name in /world/state with the same parent frame counts as done, so the marker is never
+doubled nor taken off."""
 import rospy
 from geometry_msgs.msg import Pose
 
@@ -14,7 +15,8 @@ from leader_follower.srv import AttachObject
 
 
 # The course marker's facts this node lets a user override (course_layout's arguments).
-MARKER_KEYS = ('marker_id', 'dictionary', 'size', 'border_modules', 'height', 'front_x', 'back_x')
+MARKER_KEYS = ('marker_id', 'dictionary', 'size', 'border_modules', 'height', 'front_x', 'back_x',
+               'sides', 'side_x', 'side_y')
 
 
 def plate_message(layout, face):
