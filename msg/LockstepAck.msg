@@ -8,3 +8,4 @@ time next_due         # when it runs next (timer, sleep); zero: nothing pending
 string[] consumes     # every topic it takes part on: the world waits until it took them in
 string[] produced     # topics it published on for this work, stamped `stamp`
 bool leaving          # it stops taking part
+string[] counted      # of consumes, those without stamps (a Twist): each ack of one counts one message

@@ -25,11 +25,21 @@ bool LockstepGate::acknowledge(const ParticipantAck& ack) {
   }
   for (auto it = p.taken.begin(); it != p.taken.end();)
     it = consumes.count(it->first) ? std::next(it) : p.taken.erase(it);
+  const std::set<std::string> counted(ack.counted.begin(), ack.counted.end());
+  for (auto it = p.counted.begin(); it != p.counted.end();)
+    it =
+        consumes.count(it->first) && counted.count(it->first) ? std::next(it) : p.counted.erase(it);
+  for (const std::string& stream : counted)
+    if (consumes.count(stream) && !p.counted.count(stream))
+      p.counted[stream] = sentOf(stream);  // joining now: what was sent before is taken in
   p.consumes = std::move(consumes);
-  if (ack.stream.empty())
+  if (ack.stream.empty()) {
     p.next_due = ack.next_due;
-  else
+  } else if (p.counted.count(ack.stream)) {
+    ++p.counted[ack.stream];
+  } else {
     p.taken[ack.stream] = std::max(p.taken[ack.stream], ack.stamp);
+  }
   for (const std::string& stream : ack.produced) record(stream, ack.stamp, false);
   return is_new;
 }
@@ -39,6 +49,7 @@ void LockstepGate::produced(const std::string& stream, SimNs stamp) { record(str
 void LockstepGate::record(const std::string& stream, SimNs stamp, bool source) {
   Stream& s = streams_[stream];
   s.source = s.source || source;
+  if (!source) ++s.sent;
   if (stamp > s.latest) {
     s.previous = s.latest;
     s.latest = stamp;
@@ -50,6 +61,17 @@ SimNs LockstepGate::takenOf(const Participant& p, const std::string& stream) con
   return it == p.taken.end() ? kNotDue : it->second;
 }
 
+uint64_t LockstepGate::sentOf(const std::string& stream) const {
+  const auto s = streams_.find(stream);
+  return s == streams_.end() ? 0 : s->second.sent;
+}
+
+bool LockstepGate::holds(const Participant& p, const std::string& stream, SimNs must) const {
+  const auto c = p.counted.find(stream);
+  if (c != p.counted.end()) return c->second < sentOf(stream);
+  return takenOf(p, stream) < must;
+}
+
 std::vector<std::string> LockstepGate::publishBlockers() const {
   std::vector<std::string> out;
   for (const auto& [name, p] : participants_) {
@@ -57,7 +79,7 @@ std::vector<std::string> LockstepGate::publishBlockers() const {
       const auto s = streams_.find(stream);
       if (s == streams_.end()) continue;
       const SimNs must = s->second.source ? s->second.latest : s->second.previous;
-      if (takenOf(p, stream) < must) {
+      if (holds(p, stream, must)) {
         out.push_back(name);
         break;
       }
@@ -73,7 +95,7 @@ std::vector<std::string> LockstepGate::streamBlockers(SimNs now) const {
       const auto s = streams_.find(stream);
       if (s == streams_.end()) continue;
       const SimNs must = s->second.latest <= now ? s->second.latest : s->second.previous;
-      if (takenOf(p, stream) < must) {
+      if (holds(p, stream, must)) {
         out.push_back(name);
         break;
       }
@@ -132,7 +154,12 @@ std::vector<std::string> LockstepGate::missing(const std::vector<std::string>& e
 
 void LockstepGate::noteTimeout(const std::vector<std::string>& holders) {
   ++timeout_count_;
-  for (const std::string& name : holders) ++timeouts_[name];
+  for (const std::string& name : holders) {
+    ++timeouts_[name];
+    const auto p = participants_.find(name);
+    if (p == participants_.end()) continue;
+    for (auto& [stream, taken] : p->second.counted) taken = std::max(taken, sentOf(stream));
+  }
 }
 
 }  // namespace world

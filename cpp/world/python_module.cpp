@@ -139,7 +139,8 @@ PYBIND11_MODULE(_world, m) {
           "acknowledge",
           [](lfw::LockstepGate& g, const std::string& participant, int64_t stamp,
              const std::string& stream, int64_t next_due, const std::vector<std::string>& consumes,
-             const std::vector<std::string>& produced, bool leaving, const std::string& node) {
+             const std::vector<std::string>& produced, bool leaving, const std::string& node,
+             const std::vector<std::string>& counted) {
             lfw::ParticipantAck ack;
             ack.participant = participant;
             ack.node = node.empty() ? participant : node;
@@ -149,12 +150,14 @@ PYBIND11_MODULE(_world, m) {
             ack.consumes = consumes;
             ack.produced = produced;
             ack.leaving = leaving;
+            ack.counted = counted;
             return g.acknowledge(ack);
           },
           py::arg("participant"), py::arg("stamp"), py::arg("stream") = "",
           py::arg("next_due") = lfw::kNotDue, py::arg("consumes") = std::vector<std::string>{},
           py::arg("produced") = std::vector<std::string>{}, py::arg("leaving") = false,
-          py::arg("node") = "", "True when the participant is new")
+          py::arg("node") = "", py::arg("counted") = std::vector<std::string>{},
+          "True when the participant is new")
       .def("produced", &lfw::LockstepGate::produced, py::arg("stream"), py::arg("stamp"))
       .def("publish_blockers", &lfw::LockstepGate::publishBlockers)
       .def("stream_blockers", &lfw::LockstepGate::streamBlockers, py::arg("now"))

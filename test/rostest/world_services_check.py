@@ -1,5 +1,6 @@
 #!/usr/bin/python3
 """rostest: every /world/* service, each with its failure answers."""
+import re
 import time
 import unittest
 
@@ -66,10 +67,12 @@ class WorldServicesTest(unittest.TestCase):
         answer = self.step(10)
         self.assertFalse(answer.success)
         self.assertIn('pause', answer.message)
+        answer = self.pause()
+        self.assertTrue(answer.success)
         self.assertTrue(self.pause().success)
-        self.assertTrue(self.pause().success)
-        wait_for(lambda: rospy.get_time() > 0.0, 'the clock')
-        before = rospy.get_time()
+        # paused at a tick whose /clock is out (in lockstep too, between two /clock messages)
+        before = float(re.fullmatch(r'paused at t = ([0-9.]+) s', answer.message).group(1))
+        wait_for(lambda: abs(rospy.get_time() - before) < 1e-6, 'the clock at the pause')
         self.assertFalse(self.step(0).success)
         answer = self.step(37)
         self.assertTrue(answer.success, answer.message)

@@ -10,6 +10,8 @@ namespace leader_follower {
 namespace localization {
 namespace {
 
+constexpr double kTransformWaitWall = 1.0;  // s
+
 std::string stripSlash(std::string frame) {
   while (!frame.empty() && frame.front() == '/') frame.erase(0, 1);
   return frame;
@@ -45,6 +47,8 @@ AmclRos::AmclRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   initial_pose_sub_ = nh_.subscribe("initialpose", 2, &AmclRos::onInitialPose, this);
   global_srv_ = nh_.advertiseService("global_localization", &AmclRos::onGlobalLocalization, this);
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &AmclRos::onNoMotionUpdate, this);
+  lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(),
+                                                    std::vector<ros::Subscriber>{scan_sub_});
   ROS_INFO("amcl: %s -> %s -> %s, %d-%d particles, initial pose (%.3f, %.3f, %.3f)%s",
            params_.global_frame_id.c_str(), params_.odom_frame_id.c_str(),
            params_.base_frame_id.c_str(), params_.filter.filter.min_particles,
@@ -73,9 +77,16 @@ void AmclRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
 bool AmclRos::lookupPose(const std::string& target, const std::string& source,
                          const ros::Time& stamp, Pose2D* pose) {
+  // Up to 0.2 s of sim time, as amcl waits; in lockstep sim time stands still while this node
+  // holds the scan (the simulator sends the scan's tf right after it), so also up to
+  // kTransformWaitWall of wall time.
+  const ros::Time sim_start = ros::Time::now();
+  const ros::WallTime wall_until = ros::WallTime::now() + ros::WallDuration(kTransformWaitWall);
+  while (!tf_buffer_.canTransform(target, source, stamp) && ros::ok() &&
+         ros::Time::now() - sim_start < ros::Duration(0.2) && ros::WallTime::now() < wall_until)
+    ros::WallDuration(0.0005).sleep();
   try {
-    const geometry_msgs::TransformStamped t =
-        tf_buffer_.lookupTransform(target, source, stamp, ros::Duration(0.2));
+    const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(target, source, stamp);
     pose->x = t.transform.translation.x;
     pose->y = t.transform.translation.y;
     pose->theta = tf2::getYaw(t.transform.rotation);
@@ -88,6 +99,7 @@ bool AmclRos::lookupPose(const std::string& target, const std::string& source,
 }
 
 void AmclRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  LockstepParticipant::Scope ack(lockstep_.get(), msg->header.stamp);
   if (!amcl_) return;
   Pose2D laser_pose, odom;
   if (!lookupPose(params_.base_frame_id, stripSlash(msg->header.frame_id), msg->header.stamp,
@@ -101,7 +113,8 @@ void AmclRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   scan.range_max = msg->range_max;
   scan.ranges = msg->ranges;
   if (amcl_->processScan(scan, odom, laser_pose)) publishEstimate(msg->header.stamp);
-  if (amcl_->hasEstimate()) publishTransform(msg->header.stamp);
+  if (amcl_->hasEstimate() && publishTransform(msg->header.stamp))
+    ack.produced("/tf@" + ros::this_node::getName());  // the stream of this node's /tf
 }
 
 void AmclRos::publishEstimate(const ros::Time& stamp) {
@@ -131,8 +144,8 @@ void AmclRos::publishEstimate(const ros::Time& stamp) {
   cloud_pub_.publish(cloud);
 }
 
-void AmclRos::publishTransform(const ros::Time& stamp) {
-  if (!params_.tf_broadcast) return;
+bool AmclRos::publishTransform(const ros::Time& stamp) {
+  if (!params_.tf_broadcast) return false;
   const Pose2D map_to_odom = amcl_->mapToOdom();
   geometry_msgs::TransformStamped t;
   // Post-dated, as amcl does, so that lookups up to transform_tolerance past the scan work.
@@ -143,6 +156,7 @@ void AmclRos::publishTransform(const ros::Time& stamp) {
   t.transform.translation.y = map_to_odom.y;
   t.transform.rotation = yawQuaternion(map_to_odom.theta);
   tf_broadcaster_.sendTransform(t);
+  return true;
 }
 
 void AmclRos::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {

@@ -14,13 +14,15 @@
 
 #include "amcl_params.hpp"
 #include "leader_follower/localization/amcl.hpp"
+#include "leader_follower/ros/lockstep_participant.hpp"
 
 namespace leader_follower {
 namespace localization {
 
 // The amcl node's ROS edge: subscribes scan, initialpose, map; publishes amcl_pose,
 // particlecloud and map -> odom on tf; serves global_localization and
-// request_nomotion_update. Shared by the node and the nodelet.
+// request_nomotion_update. Shared by the node and the nodelet. A lockstep participant: each
+// scan is acknowledged once its update is done and map -> odom is out.
 class AmclRos {
  public:
   AmclRos(ros::NodeHandle nh, ros::NodeHandle pnh);
@@ -34,7 +36,7 @@ class AmclRos {
   bool lookupPose(const std::string& target, const std::string& source, const ros::Time& stamp,
                   Pose2D* pose);
   void publishEstimate(const ros::Time& stamp);
-  void publishTransform(const ros::Time& stamp);
+  bool publishTransform(const ros::Time& stamp);  // false: tf_broadcast is off
 
   ros::NodeHandle nh_, pnh_;
   AmclNodeParams params_;
@@ -46,6 +48,7 @@ class AmclRos {
   ros::ServiceServer global_srv_, nomotion_srv_;
   std::unique_ptr<Amcl> amcl_;
   uint64_t map_count_ = 0;
+  std::unique_ptr<LockstepParticipant> lockstep_;  // each scan taken in, map -> odom out
 };
 
 }  // namespace localization

@@ -55,7 +55,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   scan_sub_ = nh_.subscribe("scan", 1, &MoveBaseRos::onScan, this);
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseRos::onOdom, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseRos::onSimpleGoal, this);
-  request_sub_ = nh_.subscribe("cmd_vel_request", 1, &MoveBaseRos::onVelocityRequest, this);
+  request_sub_ = nh_.subscribe("cmd_vel_request", 10, &MoveBaseRos::onVelocityRequest, this);
   ros::NodeHandle service_nh(nh_);
   service_nh.setCallbackQueue(&service_queue_);
   make_plan_srv_ =
@@ -69,6 +69,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   server_->start();
   lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(),
                                                     std::vector<ros::Subscriber>{scan_sub_});
+  lockstep_->consumeCounted(request_sub_.getTopic());  // each request relayed before acked
   ROS_INFO("move_base: robot frame %s in %s, max_vel_x %.2f m/s; waiting for %s",
            params_.robot_base_frame.c_str(), params_.global_frame.c_str(),
            params_.controller.max_vel_x, params_.map_topic.c_str());
@@ -202,6 +203,7 @@ void MoveBaseRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) 
 }
 
 void MoveBaseRos::onVelocityRequest(const geometry_msgs::Twist::ConstPtr& msg) {
+  LockstepParticipant::TookScope took(lockstep_.get(), request_sub_.getTopic());
   const Twist request{msg->linear.x, msg->angular.z};
   std::string reason;
   Twist cmd;

@@ -163,6 +163,7 @@ void SimulatorRos::loop() {
     step_queue_.callAvailable();
     while (waiting_ > 0) std::this_thread::yield();
     if (paused_) {
+      if (lockstep_) settlePause();
       step_queue_.callAvailable(ros::WallDuration(0.005));
       resync_ = true;
       continue;
@@ -220,6 +221,7 @@ void SimulatorRos::publishClock() {
   rosgraph_msgs::Clock clock;
   clock.clock = tickTime(world_->tick(), world_->config().physics_rate);
   clock_pub_.publish(clock);
+  clock_tick_ = world_->tick();
   ++clock_count_;
 }
 
@@ -250,13 +252,32 @@ void SimulatorRos::lockstepTick() {
   }
   // no /clock between the stated rate's ticks unless a participant is due
   if (world_->tick() % clock_period_ticks_ != 0 && !gate_.dueAt(now)) return;
+  lockstepClock(now);
+}
+
+void SimulatorRos::settlePause() {
+  if (pause_settled_) return;
+  SimNs now = 0;
+  bool behind = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    behind = clock_tick_ != world_->tick();
+    now = static_cast<SimNs>(tickTime(world_->tick(), world_->config().physics_rate).toNSec());
+  }
+  if (behind) lockstepClock(now);
+  pause_settled_ = true;
+}
+
+void SimulatorRos::lockstepClock(SimNs now) {
   waitFor([this, now] { return gate_.streamBlockers(now); }, "messages up to now");
   {
     std::lock_guard<std::mutex> lock(mutex_);
     publishClock();
   }
   waitFor([this, now] { return gate_.tickBlockers(now); }, "ticks due now");
-  // the commands those ticks sent, before the world steps on
+  // what those ticks sent to other participants (a velocity request move_base relays) ...
+  waitFor([this, now] { return gate_.streamBlockers(now); }, "messages sent at the ticks");
+  // ... and the commands sent, before the world steps on
   if (!commandBlockers().empty()) {
     waitFor([this] { return commandBlockers(); }, "commands sent");
     for (const std::string& key : commandBlockers())
@@ -376,6 +397,7 @@ void SimulatorRos::onAck(const ros::MessageEvent<LockstepAck const>& event) {
   ack.consumes = msg.consumes;
   ack.produced = msg.produced;
   ack.leaving = msg.leaving;
+  ack.counted = msg.counted;
   for (const std::string& topic : msg.produced)
     for (const RobotIo& robot : robots_)
       if (topic == robot.cmd_vel.getTopic()) ++commands_expected_[topic + "@" + ack.node];

@@ -55,6 +55,12 @@ class SimulatorRos {
   void publishClock();
   bool sensorsDue() const;
   void lockstepTick();
+  // /clock = now once the messages up to now are taken in, then the ticks due at now and
+  // what they sent, before the world steps on.
+  void lockstepClock(SimNs now);
+  // Paused in lockstep: the world's tick has its /clock (sent as lockstepClock does), so that
+  // a paused clock shows the world's time; then pause_settled_.
+  void settlePause();
   void holdForExpected();
   // Serves the stepping thread's queue until `blockers` is empty or the wait times out.
   template <typename Blockers>
@@ -115,6 +121,8 @@ class SimulatorRos {
   std::atomic<bool> running_{false};
   std::atomic<bool> paused_{false};
   std::atomic<bool> resync_{true};
+  std::atomic<bool> pause_settled_{false};   // lockstep: paused with /clock at the world's tick
+  std::atomic<uint64_t> clock_tick_{~0ull};  // the tick of the last /clock
   std::thread thread_;
 };
 

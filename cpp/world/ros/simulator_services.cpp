@@ -1,3 +1,6 @@
+#include <chrono>
+#include <thread>
+
 #include "ros_conversions.hpp"
 #include "simulator_ros.hpp"
 
@@ -52,9 +55,23 @@ bool SimulatorRos::onStep(StepSimulation::Request& req, StepSimulation::Response
 }
 
 bool SimulatorRos::onPause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  bool was_paused = false;
+  {
+    auto lock = lockForCallback();
+    if (lockstep_ && !paused_) pause_settled_ = false;
+    was_paused = paused_.exchange(true);
+  }
+  // In lockstep the world stops between two /clock messages: answer once its tick has its
+  // /clock (the stepping thread sends it after the usual waits, at most a few timeouts).
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration<double>(3.0 * lockstep_timeout_ + 1.0);
+  while (lockstep_ && !pause_settled_ && running_ && ros::ok() &&
+         std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   auto lock = lockForCallback();
-  const bool was_paused = paused_.exchange(true);
-  return answer(&res, "", was_paused ? "already paused" : "paused");
+  return answer(&res, "",
+                std::string(was_paused ? "already paused" : "paused") +
+                    " at t = " + std::to_string(world_->time()) + " s");
 }
 
 bool SimulatorRos::onUnpause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

@@ -148,3 +148,39 @@ TEST(Lockstep, TimeoutsAreCounted) {
   EXPECT_EQ(gate.timeouts().at("a"), 2);
   EXPECT_EQ(gate.timeouts().at("b"), 1);
 }
+
+TEST(Lockstep, CountedStreamHoldsUntilEveryMessageIsRelayed) {
+  lfw::LockstepGate gate;
+  lfw::ParticipantAck joining = ack("nav", 0, "", {"/scan", "/request"});
+  joining.counted = {"/request"};
+  gate.acknowledge(joining);
+  gate.acknowledge(tick("follower", 0, 50 * kMs));
+  EXPECT_TRUE(gate.streamBlockers(50 * kMs).empty());
+  // the follower's tick sent a request; nav's acknowledgement carries its own clock's stamp
+  gate.acknowledge(ack("follower", 50 * kMs, "", {}, {"/request"}));
+  EXPECT_EQ(gate.streamBlockers(50 * kMs), Names{"nav"});
+  EXPECT_EQ(gate.publishBlockers(), Names{"nav"});
+  lfw::ParticipantAck relayed = ack("nav", 40 * kMs, "/request", {"/scan", "/request"});
+  relayed.counted = {"/request"};
+  gate.acknowledge(relayed);
+  EXPECT_TRUE(gate.streamBlockers(50 * kMs).empty());
+  // relayed before the producer's acknowledgement arrives: no hold either way
+  gate.acknowledge(relayed);
+  EXPECT_TRUE(gate.streamBlockers(150 * kMs).empty());
+  gate.acknowledge(ack("follower", 150 * kMs, "", {}, {"/request"}));
+  EXPECT_TRUE(gate.streamBlockers(150 * kMs).empty());
+  // a lost message holds until a timeout, once
+  gate.acknowledge(ack("follower", 250 * kMs, "", {}, {"/request"}));
+  EXPECT_EQ(gate.streamBlockers(250 * kMs), Names{"nav"});
+  gate.noteTimeout({"nav"});
+  EXPECT_TRUE(gate.streamBlockers(250 * kMs).empty());
+}
+
+TEST(Lockstep, CountedStreamJoinerIsNotWaitedForOnEarlierMessages) {
+  lfw::LockstepGate gate;
+  gate.acknowledge(ack("follower", 50 * kMs, "", {}, {"/request"}));
+  lfw::ParticipantAck joining = ack("nav", 60 * kMs, "", {"/request"});
+  joining.counted = {"/request"};
+  gate.acknowledge(joining);
+  EXPECT_TRUE(gate.streamBlockers(60 * kMs).empty());
+}

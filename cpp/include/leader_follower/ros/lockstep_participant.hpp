@@ -3,6 +3,7 @@
 #include <leader_follower/LockstepAck.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <string>
@@ -44,10 +45,51 @@ class LockstepParticipant {
             const std::string& topic = "") {
     if (!joined_ || pub_.getNumSubscribers() == 0) return;
     LockstepAck msg = base(stamp);
-    msg.stream = topic.empty() && !topics_.empty() ? topics_.front() : topic;
+    if (topic.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      msg.stream = topics_.empty() ? "" : topics_.front();
+    } else {
+      msg.stream = topic;
+    }
     msg.produced.insert(msg.produced.begin(), produced.begin(), produced.end());
     pub_.publish(msg);
   }
+
+  // Messages without a stamp (a Twist) on `topic` are taken in: the world counts the
+  // acknowledgements (took) against the messages their producers said they sent. Needs no
+  // publisher to join.
+  void consumeCounted(const std::string& topic) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (std::find(topics_.begin(), topics_.end(), topic) == topics_.end()) topics_.push_back(topic);
+    if (std::find(counted_.begin(), counted_.end(), topic) == counted_.end())
+      counted_.push_back(topic);
+  }
+
+  // One message of the counted `topic` is taken in, and what it made this node send (sent)
+  // is out.
+  void took(const std::string& topic) {
+    consumeCounted(topic);
+    if (!joined_ || pub_.getNumSubscribers() == 0) return;
+    LockstepAck msg = base(ros::Time::now());
+    msg.stream = topic;
+    pub_.publish(msg);
+  }
+
+  // Calls took(topic) when the callback leaves the scope, whichever way it returns.
+  class TookScope {
+   public:
+    TookScope(LockstepParticipant* participant, std::string topic)
+        : participant_(participant), topic_(std::move(topic)) {}
+    ~TookScope() {
+      if (participant_) participant_->took(topic_);
+    }
+    TookScope(const TookScope&) = delete;
+    TookScope& operator=(const TookScope&) = delete;
+
+   private:
+    LockstepParticipant* participant_;
+    std::string topic_;
+  };
 
   // A simulator in lockstep listens: what this node publishes is waited for.
   bool active() const { return joined_ && pub_.getNumSubscribers() > 0; }
@@ -108,8 +150,9 @@ class LockstepParticipant {
     LockstepAck msg;
     msg.participant = name_;
     msg.stamp = stamp;
-    msg.consumes = topics_;
     std::lock_guard<std::mutex> lock(mutex_);
+    msg.consumes = topics_;
+    msg.counted = counted_;
     msg.next_due = next_due_;
     msg.produced.swap(sent_);
     return msg;
@@ -128,7 +171,8 @@ class LockstepParticipant {
 
   std::string name_;
   std::vector<ros::Subscriber> subscriptions_;
-  std::vector<std::string> topics_;
+  std::vector<std::string> topics_;   // the subscriptions' topics, then counted ones (mutex_)
+  std::vector<std::string> counted_;  // of topics_, those without stamps (mutex_)
   ros::Publisher pub_;
   ros::WallTimer join_timer_;
   std::atomic<bool> joined_{false};

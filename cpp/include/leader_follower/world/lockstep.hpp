@@ -23,6 +23,10 @@ struct ParticipantAck {
   std::vector<std::string> consumes;  // every stream it takes part on (each ack repeats them)
   std::vector<std::string> produced;  // streams it published on, stamped `stamp`
   bool leaving = false;               // the participant stops taking part
+  // Of `consumes`, the streams without stamps (a geometry_msgs/Twist the participant relays):
+  // each acknowledgement of one counts one message taken in, against the messages its
+  // producers said they sent.
+  std::vector<std::string> counted;
 };
 
 // The wait set of lockstep simulation, without ROS. Participants declare the streams they
@@ -34,7 +38,8 @@ struct ParticipantAck {
 // produced (an image, a detection) may still be in work then, the one before it may not
 // (consumers with a queue of one drop nothing); before the clock is published at T every
 // message stamped <= T is taken in, and after it every participant due at or before T must
-// have acknowledged that tick.
+// have acknowledged that tick. A stream without stamps (acknowledged `counted`) holds its
+// consumer in both waits until it took in as many messages as its producers said they sent.
 class LockstepGate {
  public:
   // Registers the participant (new: returns true) or records its progress. A new
@@ -63,7 +68,8 @@ class LockstepGate {
   // Of `expected`, the names that have not registered yet.
   std::vector<std::string> missing(const std::vector<std::string>& expected) const;
 
-  // Waits that ran out of wall time: counted per participant that was still holding.
+  // Waits that ran out of wall time: counted per participant that was still holding (whose
+  // counted streams are then taken as caught up, so that a lost message holds only once).
   void noteTimeout(const std::vector<std::string>& holders);
   const std::map<std::string, int>& timeouts() const { return timeouts_; }
   int timeoutCount() const { return timeout_count_; }
@@ -72,16 +78,21 @@ class LockstepGate {
   struct Stream {
     SimNs latest = kNotDue, previous = kNotDue;
     bool source = false;  // produced by the simulator
+    uint64_t sent = 0;    // messages its producers said they sent
   };
   struct Participant {
     std::string node;
     std::set<std::string> consumes;
     std::map<std::string, SimNs> taken;  // per consumed stream: the latest stamp taken in
     SimNs next_due = kNotDue;
+    std::map<std::string, uint64_t> counted;  // per counted stream: messages taken in
   };
 
   void record(const std::string& stream, SimNs stamp, bool source);
   SimNs takenOf(const Participant& p, const std::string& stream) const;
+  // The participant holds on a stream: `must` is the stamp it must have taken in.
+  bool holds(const Participant& p, const std::string& stream, SimNs must) const;
+  uint64_t sentOf(const std::string& stream) const;
 
   std::map<std::string, Participant> participants_;
   std::map<std::string, Stream> streams_;
