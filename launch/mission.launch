@@ -44,7 +44,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="publish_map_to_odom" value="$(eval localization == 'ground_truth')"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="lockstep_expect" value="/follower/camera /follower/aruco_detect /leader/move_base /follower/move_base /leader /follower /fiducial_broadcaster /evaluator$(eval ' /leader/amcl /follower/amcl' if localization == 'amcl' else '')"/>
+    <arg name="lockstep_expect" value="$(eval '/follower/camera /follower/aruco_detect /leader/move_base /follower/move_base /leader /follower /fiducial_broadcaster /evaluator' + (' /leader/amcl /follower/amcl' if localization == 'amcl' else ''))"/>
   </include>
 
   <include file="$(find leader_follower)/launch/localization.launch">
