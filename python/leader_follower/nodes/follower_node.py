@@ -65,7 +65,7 @@ class FollowerNode:
         if not cmd_vel:
             raise ValueError("follower: ~cmd_vel_topic = '': name a topic (e.g. cmd_vel_request)")
         cmd_vel = cmd_vel if cmd_vel.startswith('/') else '/%s/%s' % (robot, cmd_vel)
-        self.cmd_pub = rospy.Publisher(cmd_vel, Twist, queue_size=1)
+        self.cmd_pub = rospy.Publisher(cmd_vel, Twist, queue_size=10)  # every one counted
         self.mode_pub = rospy.Publisher('/%s/mode' % robot, FollowerMode, queue_size=1,
                                         latch=True)
         self.mission_ended = False
