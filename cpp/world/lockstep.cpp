@@ -46,6 +46,14 @@ bool LockstepGate::acknowledge(const ParticipantAck& ack) {
 
 void LockstepGate::produced(const std::string& stream, SimNs stamp) { record(stream, stamp, true); }
 
+void LockstepGate::relayed(const std::string& stream, SimNs stamp) {
+  Stream& s = streams_[stream];
+  if (stamp > s.latest) {
+    s.previous = s.latest;
+    s.latest = stamp;
+  }
+}
+
 void LockstepGate::record(const std::string& stream, SimNs stamp, bool source) {
   Stream& s = streams_[stream];
   s.source = s.source || source;

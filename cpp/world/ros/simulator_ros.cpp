@@ -473,6 +473,8 @@ bool SimulatorRos::publishSensors(LockstepGate* gate) {
     }
   }
   tf_.sendTransform(transforms);
+  // in before /clock reaches its stamp (rule 2), for a lockstep TransformListener
+  if (gate) gate->relayed("/tf@" + ros::this_node::getName(), ns);
   publishState(stamp);
   if (gate) gate->produced(state_pub_.getTopic(), ns);
   return true;

@@ -184,3 +184,14 @@ TEST(Lockstep, CountedStreamJoinerIsNotWaitedForOnEarlierMessages) {
   gate.acknowledge(joining);
   EXPECT_TRUE(gate.streamBlockers(60 * kMs).empty());
 }
+
+TEST(Lockstep, RelayedStreamHoldsOnlyTheClock) {
+  lfw::LockstepGate gate;
+  gate.acknowledge(ack("follower", 0, "/tf@/world", {"/tf@/world"}));
+  gate.relayed("/tf@/world", 20 * kMs);
+  EXPECT_TRUE(gate.publishBlockers().empty());
+  EXPECT_TRUE(gate.streamBlockers(10 * kMs).empty());
+  EXPECT_EQ(gate.streamBlockers(20 * kMs), Names{"follower"});
+  gate.acknowledge(ack("follower", 20 * kMs, "/tf@/world", {"/tf@/world"}));
+  EXPECT_TRUE(gate.streamBlockers(20 * kMs).empty());
+}

@@ -48,6 +48,10 @@ class LockstepGate {
   bool acknowledge(const ParticipantAck& ack);
   // The simulator published on `stream` (a source stream) at `stamp`.
   void produced(const std::string& stream, SimNs stamp);
+  // The simulator published on `stream` at `stamp`, to be taken in before the clock passes
+  // `stamp` only (as a participant's stream: its consumers may still work on the latest
+  // message when the next sensor data go out).
+  void relayed(const std::string& stream, SimNs stamp);
 
   // Participants that hold back the simulator's next sensor publication.
   std::vector<std::string> publishBlockers() const;
