@@ -64,7 +64,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     scan_subs_.push_back(nh_.subscribe(topic, 1, &MoveBaseRos::onScan, this));
   odom_sub_ = nh_.subscribe("odom", 1, &MoveBaseRos::onOdom, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &MoveBaseRos::onSimpleGoal, this);
-  request_sub_ = nh_.subscribe("cmd_vel_request", 1, &MoveBaseRos::onVelocityRequest, this);
+  request_sub_ = nh_.subscribe("cmd_vel_request", 10, &MoveBaseRos::onVelocityRequest, this);
   clear_costmaps_srv_ =
       pnh_.advertiseService("clear_costmaps", &MoveBaseRos::onClearCostmaps, this);
   service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
@@ -77,6 +77,7 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     local_costmap_timer_ = nh_.createTimer(ros::Duration(1.0 / params_.local_publish_frequency),
                                            &MoveBaseRos::onPublishLocalCostmap, this);
   lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(), scan_subs_);
+  lockstep_->consumeCounted(request_sub_.getTopic());  // each request relayed before acked
   ROS_INFO("move_base: %s and %s, robot frame %s in %s, max_vel_x %.2f m/s; waiting for %s",
            params_.base_global_planner.c_str(), params_.base_local_planner.c_str(),
            params_.robot_base_frame.c_str(), params_.global_frame.c_str(),
@@ -221,6 +222,7 @@ void MoveBaseRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) 
 }
 
 void MoveBaseRos::onVelocityRequest(const geometry_msgs::Twist::ConstPtr& msg) {
+  LockstepParticipant::TookScope took(lockstep_.get(), request_sub_.getTopic());
   const Twist request{msg->linear.x, msg->angular.z};
   std::string reason;
   Twist cmd;
