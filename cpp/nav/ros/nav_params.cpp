@@ -2,6 +2,7 @@
 
 #include <xmlrpcpp/XmlRpcValue.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -23,16 +24,43 @@ std::string show(const Value& raw) {
   return text.str();
 }
 
-// Reads names relative to ~, remembers which it knows, and reports the rest.
+// The value at a '/'-separated key of a tree of structs; nullptr when there is none.
+const Value* lookUp(const Value& tree, const std::string& key) {
+  const Value* node = &tree;
+  size_t begin = 0;
+  while (begin <= key.size()) {
+    const size_t end = std::min(key.find('/', begin), key.size());
+    const std::string part = key.substr(begin, end - begin);
+    if (node->getType() != Value::TypeStruct || !node->hasMember(part)) return nullptr;
+    node = &(*node)[part];
+    begin = end + 1;
+  }
+  return node;
+}
+
+// Every name of a leaf (a value that is not a struct), as the parameter server lists them.
+void leafNames(const Value& node, const std::string& prefix, std::vector<std::string>* names) {
+  if (node.getType() != Value::TypeStruct) {
+    if (!prefix.empty()) names->push_back(prefix);
+    return;
+  }
+  for (auto it = node.begin(); it != node.end(); ++it)
+    leafNames(it->second, prefix.empty() ? it->first : prefix + "/" + it->first, names);
+}
+
+// Reads names relative to ~ from the tree of ~'s parameters, remembers which it knows, and
+// reports the rest.
 class Reader {
  public:
-  explicit Reader(const ros::NodeHandle& pnh) : pnh_(pnh) {}
+  Reader(const Value& tree, const std::string& ns) : tree_(tree), ns_(ns) {}
 
   bool get(const std::string& key, Value* raw) {
     known_.insert(key);
-    return pnh_.getParam(key, *raw);
+    const Value* found = lookUp(tree_, key);
+    if (found) *raw = *found;
+    return found != nullptr;
   }
-  bool has(const std::string& key) const { return pnh_.hasParam(key); }
+  bool has(const std::string& key) const { return lookUp(tree_, key) != nullptr; }
 
   // The first of `keys` that is set (the others known too; a different value in one of
   // them is reported); "" when none is.
@@ -133,12 +161,9 @@ class Reader {
   // planner's) one line each.
   std::vector<std::string> report(const std::map<std::string, std::string>& inactive) {
     std::vector<std::string> names;
-    ros::param::getParamNames(names);
-    const std::string prefix = pnh_.getNamespace() + "/";
+    leafNames(tree_, "", &names);
     std::map<std::string, std::vector<std::string>> not_read;
-    for (const std::string& name : names) {
-      if (name.compare(0, prefix.size(), prefix) != 0) continue;
-      const std::string key = name.substr(prefix.size());
+    for (const std::string& key : names) {
       if (known_.count(key)) continue;
       const std::string ns = key.substr(0, key.find('/'));
       if (key.find('/') != std::string::npos && inactive.count(ns)) {
@@ -156,8 +181,7 @@ class Reader {
   }
 
   [[noreturn]] void fail(const std::string& key, const Value& raw, const std::string& rule) const {
-    throw std::invalid_argument("parameter " + pnh_.resolveName(key) + " = '" + show(raw) +
-                                "': " + rule);
+    throw std::invalid_argument("parameter " + ns_ + "/" + key + " = '" + show(raw) + "': " + rule);
   }
 
  private:
@@ -197,17 +221,12 @@ class Reader {
     return list;
   }
 
-  const ros::NodeHandle& pnh_;
+  const Value& tree_;
+  const std::string ns_;
   std::set<std::string> known_;
   std::vector<std::string> no_effect_;
   std::vector<std::string> warnings_;
 };
-
-std::string defaultBaseFrame(const ros::NodeHandle& nh) {
-  std::string ns = nh.getNamespace();
-  while (!ns.empty() && ns.front() == '/') ns.erase(0, 1);
-  return ns.empty() ? "base_footprint" : ns + "_tf/base_footprint";
-}
 
 const std::vector<std::string> kCostmaps{"global_costmap", "local_costmap"};
 
@@ -521,10 +540,11 @@ void readRecoveries(Reader& r, NavigatorParams* n) {
 
 }  // namespace
 
-MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+MoveBaseParams readMoveBaseParams(const XmlRpc::XmlRpcValue& tree, const std::string& ns,
+                                  const std::string& robot_base_frame) {
   MoveBaseParams p;
-  p.robot_base_frame = defaultBaseFrame(nh);
-  Reader r(pnh);
+  p.robot_base_frame = robot_base_frame;
+  Reader r(tree, ns);
   r.text("base_global_planner", &p.base_global_planner);
   r.text("base_local_planner", &p.base_local_planner);
   std::string error;
@@ -574,15 +594,25 @@ MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHand
   if (ct.max_vel_x > waffle::kMaxLinearSpeed || ct.max_vel_theta > waffle::kMaxAngularSpeed ||
       -ct.min_vel_x > waffle::kMaxLinearSpeed)
     throw std::invalid_argument(
-        "parameters " + pnh.resolveName(local_ns + "/max_vel_x") + " = " +
-        std::to_string(ct.max_vel_x) + ", min_vel_x = " + std::to_string(ct.min_vel_x) +
+        "parameters " + ns + "/" + local_ns + "/max_vel_x = " + std::to_string(ct.max_vel_x) +
+        ", min_vel_x = " + std::to_string(ct.min_vel_x) +
         ", max_vel_theta = " + std::to_string(ct.max_vel_theta) +
         ": a TurtleBot3 Waffle allows at most " + std::to_string(waffle::kMaxLinearSpeed) +
         " m/s and " + std::to_string(waffle::kMaxAngularSpeed) + " rad/s");
   if (ct.min_lookahead_dist > ct.max_lookahead_dist)
-    throw std::invalid_argument("parameter " + pnh.resolveName(local_ns + "/min_lookahead_dist") +
+    throw std::invalid_argument("parameter " + ns + "/" + local_ns + "/min_lookahead_dist" +
                                 ": must not exceed max_lookahead_dist");
   return p;
+}
+
+MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
+  std::string robot = nh.getNamespace();
+  while (!robot.empty() && robot.front() == '/') robot.erase(0, 1);
+  Value tree;
+  if (!ros::param::get(pnh.getNamespace(), tree) || tree.getType() != Value::TypeStruct)
+    tree = Value();
+  return readMoveBaseParams(tree, pnh.getNamespace(),
+                            robot.empty() ? "base_footprint" : robot + "_tf/base_footprint");
 }
 
 }  // namespace nav

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <ros/ros.h>
+#include <xmlrpcpp/XmlRpcValue.h>
 
 #include <string>
 #include <vector>
@@ -38,6 +39,10 @@ struct MoveBaseParams {
 // Reads the private parameters; throws std::invalid_argument naming the parameter and its
 // value when one is of the wrong type or out of range, or a plugin type is unknown.
 MoveBaseParams readMoveBaseParams(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+// The same from the tree of ~'s parameters (the struct the parameter server returns for ~;
+// an invalid value is none): `ns` names ~ in the messages, robot_base_frame is the default.
+MoveBaseParams readMoveBaseParams(const XmlRpc::XmlRpcValue& tree, const std::string& ns,
+                                  const std::string& robot_base_frame);
 
 }  // namespace nav
 }  // namespace leader_follower
