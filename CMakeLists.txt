@@ -18,7 +18,7 @@ endif()
 
 set(LF_ROS_DEPS
   roscpp rospy nodelet pluginlib std_msgs std_srvs geometry_msgs sensor_msgs nav_msgs
-  visualization_msgs move_base_msgs actionlib actionlib_msgs tf2 tf2_ros tf2_msgs
+  map_msgs visualization_msgs move_base_msgs actionlib actionlib_msgs tf2 tf2_ros tf2_msgs
   tf2_geometry_msgs cv_bridge rosgraph_msgs rosbag)
 find_package(catkin REQUIRED COMPONENTS ${LF_ROS_DEPS} message_generation)
 

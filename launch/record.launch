@@ -19,8 +19,10 @@
        $(arg l)/ground_truth $(arg l)/scan $(arg l)/cmd_vel
        $(arg f)/ground_truth $(arg f)/scan $(arg f)/cmd_vel
        $(arg l)/move_base/NavfnROS/plan $(arg l)/move_base/global_costmap/costmap
+       $(arg l)/move_base/global_costmap/costmap_updates
        $(arg l)/move_base/goal $(arg l)/move_base/result $(arg l)/move_base_simple/goal
        $(arg f)/move_base/NavfnROS/plan $(arg f)/move_base/global_costmap/costmap
+       $(arg f)/move_base/global_costmap/costmap_updates
        $(arg f)/move_base/goal $(arg f)/move_base/result $(arg f)/move_base_simple/goal"/>
 
   <node pkg="topic_tools" type="throttle" name="camera_throttle"

@@ -9,7 +9,8 @@ add_library(leader_follower_nav
   recovery.cpp
   plugins.cpp
   make_plan.cpp
-  goal_check.cpp)
+  goal_check.cpp
+  grid_update.cpp)
 target_include_directories(leader_follower_nav PUBLIC ${LF_INCLUDE_DIR})
 target_include_directories(leader_follower_nav SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(leader_follower_nav PUBLIC leader_follower_core opencv_imgproc
@@ -17,7 +18,8 @@ target_link_libraries(leader_follower_nav PUBLIC leader_follower_core opencv_img
 set_target_properties(leader_follower_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The ROS edge, shared by the node and the nodelet.
-add_library(leader_follower_nav_ros ros/move_base_ros.cpp ros/nav_params.cpp)
+add_library(leader_follower_nav_ros ros/move_base_ros.cpp ros/nav_params.cpp
+  ros/costmap_publisher.cpp)
 lf_add_ros_target(leader_follower_nav_ros)
 target_link_libraries(leader_follower_nav_ros leader_follower_nav)
 set_target_properties(leader_follower_nav_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -40,10 +42,16 @@ lf_add_python_module(_nav SOURCES python_module.cpp LIBS leader_follower_nav)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nav test/test_costmap.cpp test/test_planner.cpp
     test/test_controller.cpp test/test_navigator.cpp test/test_goal_check.cpp
-    test/test_motion_check.cpp
+    test/test_motion_check.cpp test/test_grid_update.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_nav leader_follower_nav gtest_main)
   target_compile_definitions(test_nav PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The parameter reader of the node, on parameter trees made in the test (no master).
+  catkin_add_gtest(test_nav_params test/test_nav_params.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  lf_add_ros_target(test_nav_params)
+  target_link_libraries(test_nav_params leader_follower_nav_ros yaml-cpp gtest_main)
+  target_compile_definitions(test_nav_params PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The controller on the world simulator, when the world component is part of the build.
   if(TARGET leader_follower_world)
     catkin_add_gtest(test_nav_world test/test_nav_world.cpp

@@ -35,6 +35,7 @@ def test_record_list_covers_what_rviz_and_the_export_read():
             'rviz/MarkerArray', 'rviz/Odometry'} <= classes
     needed = {'/tf', '/tf_static', '/map', '/leader/scan', '/follower/scan',
               '/leader/move_base/NavfnROS/plan', '/follower/move_base/global_costmap/costmap',
+              '/follower/move_base/global_costmap/costmap_updates',
               '/fiducial_transforms', '/follower/mode', '/leader/mission_state',
               '/leader/ground_truth', '/follower/ground_truth', '/world/contacts',
               '/evaluation/markers', CAMERA_TOPIC}

@@ -9,9 +9,11 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped, Twist
+from map_msgs.msg import OccupancyGridUpdate
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
+from std_srvs.srv import Empty
 
 from leader_follower.msg import ContactEvent
 
@@ -45,7 +47,7 @@ class MoveBaseTest(unittest.TestCase):
         rospy.init_node('nav_move_base_check')
         cls.truth = None
         cls.cmd_log = []  # (sim time, v, w)
-        cls.plans, cls.costmaps = [], []
+        cls.plans, cls.costmaps, cls.updates = [], [], []
         cls.contacts = []  # contacts of the leader with anything
         rospy.Subscriber('/world/contacts', ContactEvent, cls.on_contact)
         rospy.Subscriber(NS + '/ground_truth', Odometry, cls.on_truth)
@@ -53,6 +55,8 @@ class MoveBaseTest(unittest.TestCase):
         rospy.Subscriber(NS + '/move_base/NavfnROS/plan', Path, cls.plans.append)
         rospy.Subscriber(NS + '/move_base/global_costmap/costmap', OccupancyGrid,
                          cls.costmaps.append)
+        rospy.Subscriber(NS + '/move_base/global_costmap/costmap_updates', OccupancyGridUpdate,
+                         cls.updates.append)
         cls.client = actionlib.SimpleActionClient(NS + '/move_base', MoveBaseAction)
         cls.other = actionlib.SimpleActionClient(NS + '/move_base', MoveBaseAction)
         wait_for(lambda: cls.client.wait_for_server(rospy.Duration(0.1)), 'the action server')
@@ -209,6 +213,41 @@ class MoveBaseTest(unittest.TestCase):
         self.assertEqual(grid.header.frame_id, 'map')
         self.assertIn(100, grid.data)
         self.assertTrue(any(0 < v < 99 for v in grid.data))  # the inflation gradient
+
+    def test_9_costmap_updates_give_the_costmap(self):
+        # After test 8 the leader stands before the follower, whose cells its laser marks:
+        # clearing the costmap, then the next scans, change them.
+        base = self.costmaps[0]
+        count = len(self.updates)
+        rospy.ServiceProxy(NS + '/move_base/clear_costmaps', Empty)()
+        wait_for(lambda: len(self.updates) > count, 'an update after clear_costmaps')
+        # A new subscriber gets the whole costmap as it is now.
+        now = []
+        sub = rospy.Subscriber(NS + '/move_base/global_costmap/costmap', OccupancyGrid,
+                               now.append)
+        wait_for(lambda: now, 'the costmap for a new subscriber')
+        sub.unregister()
+        grid = now[0]
+        self.assertEqual((grid.info.width, grid.info.height), (base.info.width, base.info.height))
+        wait_for(lambda: self.updates[-1].header.stamp >= grid.header.stamp,
+                 'the updates up to the new subscriber\'s costmap')
+        # The updates after the first costmap, applied to it, give the costmap of now.
+        data, width = list(base.data), base.info.width
+        applied = 0
+        for update in self.updates:
+            if not base.header.stamp < update.header.stamp <= grid.header.stamp:
+                continue
+            self.assertLessEqual(update.x + update.width, width)
+            self.assertLessEqual(update.y + update.height, base.info.height)
+            self.assertEqual(len(update.data), update.width * update.height)
+            for row in range(update.height):
+                start = (update.y + row) * width + update.x
+                data[start:start + update.width] = \
+                    update.data[row * update.width:(row + 1) * update.width]
+            applied += 1
+        self.assertGreater(applied, 0)
+        self.assertNotEqual(list(base.data), list(grid.data))
+        self.assertEqual(data, list(grid.data))
 
 
 if __name__ == '__main__':

@@ -51,8 +51,8 @@ MoveBaseRos::MoveBaseRos(ros::NodeHandle nh, ros::NodeHandle pnh)
                                              1, true);
   local_plan_pub_ = pnh_.advertise<nav_msgs::Path>(
       pluginNamespace(params_.base_local_planner) + "/local_plan", 1);
-  costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("global_costmap/costmap", 1, true);
-  local_costmap_pub_ = pnh_.advertise<nav_msgs::OccupancyGrid>("local_costmap/costmap", 1);
+  costmap_pub_ = std::make_unique<CostmapPublisher>(pnh_, "global_costmap");
+  local_costmap_pub_ = std::make_unique<CostmapPublisher>(pnh_, "local_costmap");
   goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
   current_goal_pub_ = pnh_.advertise<geometry_msgs::PoseStamped>("current_goal", 1, true);
   // As move_base: the action server starts (advertises) once the map and the costmap exist.
@@ -456,7 +456,10 @@ void MoveBaseRos::publishLocalPlan(const Pose2D& robot, const Twist& cmd, double
 }
 
 void MoveBaseRos::onPublishLocalCostmap(const ros::TimerEvent&) {
-  if (local_costmap_pub_.getNumSubscribers() == 0) return;
+  if (local_costmap_pub_->unheard()) {
+    local_costmap_pub_->reset();
+    return;
+  }
   Pose2D robot;
   std::string error;
   if (!robotPose(&robot, &error)) return;
@@ -495,16 +498,20 @@ void MoveBaseRos::onPublishLocalCostmap(const ros::TimerEvent&) {
   msg.header.frame_id = params_.global_frame;
   msg.header.stamp = ros::Time::now();
   msg.info.map_load_time = msg.header.stamp;
-  local_costmap_pub_.publish(msg);
+  local_costmap_pub_->publish(msg);
 }
 
 void MoveBaseRos::onPublishCostmap(const ros::TimerEvent&) {
   nav_msgs::OccupancyGrid msg;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    // Built only when someone listens; a new listener gets the whole grid.
+    if (costmap_pub_->unheard()) {
+      costmap_pub_->reset();
+      published_costmap_version_ = ~0ull;
+      return;
+    }
     if (!costmap_ || costmap_->version() == published_costmap_version_) return;
-    // Latched: the first one always goes out; later ones only when someone listens.
-    if (published_costmap_version_ != ~0ull && costmap_pub_.getNumSubscribers() == 0) return;
     published_costmap_version_ = costmap_->version();
     const OccupancyMap& map = costmap_->map();
     msg.info.width = map.width;
@@ -518,7 +525,7 @@ void MoveBaseRos::onPublishCostmap(const ros::TimerEvent&) {
   msg.header.frame_id = params_.global_frame;
   msg.header.stamp = ros::Time::now();
   msg.info.map_load_time = msg.header.stamp;
-  costmap_pub_.publish(msg);
+  costmap_pub_->publish(msg);
 }
 
 }  // namespace nav

@@ -18,6 +18,7 @@
 #include <mutex>
 #include <string>
 
+#include "costmap_publisher.hpp"
 #include "leader_follower/nav/navigator.hpp"
 #include "leader_follower/ros/lockstep_participant.hpp"
 #include "nav_params.hpp"
@@ -29,10 +30,10 @@ namespace nav {
 // `~make_plan` (both only once the map has arrived), the `move_base_simple/goal` topic,
 // `~clear_costmaps`, cmd_vel only while a goal is served, `~current_goal`, the plans
 // (`~<planner>/plan`, `~<local planner>/local_plan`) and the costmaps
-// (`~global_costmap/costmap`, `~local_costmap/costmap`) for rviz. Everything else is the
-// Navigator.
-// Velocity requests of other nodes (`cmd_vel_request`) reach cmd_vel only while no goal is
-// served, and only after the same footprint check as the controller's (MotionCheck).
+// (`~global_costmap/costmap`, `~local_costmap/costmap` and their `_updates`) for rviz. Everything
+// else is the Navigator. Velocity requests of other nodes (`cmd_vel_request`) reach cmd_vel only
+// while no goal is served, and only after the same footprint check as the controller's
+// (MotionCheck).
 class MoveBaseRos {
  public:
   // Throws std::invalid_argument on a bad parameter.
@@ -69,8 +70,8 @@ class MoveBaseRos {
   MoveBaseParams params_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_, costmap_pub_, local_costmap_pub_, goal_pub_,
-      current_goal_pub_;
+  ros::Publisher cmd_pub_, plan_pub_, local_plan_pub_, goal_pub_, current_goal_pub_;
+  std::unique_ptr<CostmapPublisher> costmap_pub_, local_costmap_pub_;
   ros::Subscriber map_sub_, odom_sub_, simple_goal_sub_, request_sub_;
   std::vector<ros::Subscriber> scan_subs_;
   ros::ServiceServer make_plan_srv_, clear_costmaps_srv_;
