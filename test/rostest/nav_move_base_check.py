@@ -53,8 +53,8 @@ class MoveBaseTest(unittest.TestCase):
         rospy.Subscriber(NS + '/ground_truth', Odometry, cls.on_truth)
         rospy.Subscriber(NS + '/cmd_vel', Twist, cls.on_cmd)
         rospy.Subscriber(NS + '/move_base/NavfnROS/plan', Path, cls.plans.append)
-        rospy.Subscriber(NS + '/move_base/global_costmap/costmap', OccupancyGrid,
-                         cls.costmaps.append)
+        cls.costmap_sub = rospy.Subscriber(NS + '/move_base/global_costmap/costmap',
+                                           OccupancyGrid, cls.costmaps.append)
         rospy.Subscriber(NS + '/move_base/global_costmap/costmap_updates', OccupancyGridUpdate,
                          cls.updates.append)
         cls.client = actionlib.SimpleActionClient(NS + '/move_base', MoveBaseAction)
@@ -221,7 +221,9 @@ class MoveBaseTest(unittest.TestCase):
         count = len(self.updates)
         rospy.ServiceProxy(NS + '/move_base/clear_costmaps', Empty)()
         wait_for(lambda: len(self.updates) > count, 'an update after clear_costmaps')
-        # A new subscriber gets the whole costmap as it is now.
+        # A new subscriber gets the whole costmap as it is now (rospy shares one connection
+        # among the subscribers of a topic: the first one leaves).
+        self.costmap_sub.unregister()
         now = []
         sub = rospy.Subscriber(NS + '/move_base/global_costmap/costmap', OccupancyGrid,
                                now.append)
