@@ -48,6 +48,7 @@ class MoveBaseTest(unittest.TestCase):
         cls.truth = None
         cls.cmd_log = []  # (sim time, v, w)
         cls.plans, cls.costmaps, cls.updates = [], [], []
+        cls.local_costmaps, cls.local_updates = [], []
         cls.contacts = []  # contacts of the leader with anything
         rospy.Subscriber('/world/contacts', ContactEvent, cls.on_contact)
         rospy.Subscriber(NS + '/ground_truth', Odometry, cls.on_truth)
@@ -57,6 +58,10 @@ class MoveBaseTest(unittest.TestCase):
                                            OccupancyGrid, cls.costmaps.append)
         rospy.Subscriber(NS + '/move_base/global_costmap/costmap_updates', OccupancyGridUpdate,
                          cls.updates.append)
+        rospy.Subscriber(NS + '/move_base/local_costmap/costmap', OccupancyGrid,
+                         cls.local_costmaps.append)
+        rospy.Subscriber(NS + '/move_base/local_costmap/costmap_updates', OccupancyGridUpdate,
+                         cls.local_updates.append)
         cls.client = actionlib.SimpleActionClient(NS + '/move_base', MoveBaseAction)
         cls.other = actionlib.SimpleActionClient(NS + '/move_base', MoveBaseAction)
         wait_for(lambda: cls.client.wait_for_server(rospy.Duration(0.1)), 'the action server')
@@ -218,9 +223,16 @@ class MoveBaseTest(unittest.TestCase):
         # After test 8 the leader stands before the follower, whose cells its laser marks:
         # clearing the costmap, then the next scans, change them.
         base = self.costmaps[0]
-        count = len(self.updates)
+        count, local_count = len(self.updates), len(self.local_updates)
         rospy.ServiceProxy(NS + '/move_base/clear_costmaps', Empty)()
         wait_for(lambda: len(self.updates) > count, 'an update after clear_costmaps')
+        # The robot stands still: its window stays put and gets updates too.
+        wait_for(lambda: len(self.local_updates) > local_count, 'an update of the local window')
+        window, update = self.local_costmaps[-1].info, self.local_updates[-1]
+        self.assertEqual((window.width, window.height), (60, 60))  # 3 m at 0.05 m
+        self.assertLessEqual(update.x + update.width, window.width)
+        self.assertLessEqual(update.y + update.height, window.height)
+        self.assertEqual(len(update.data), update.width * update.height)
         # A new subscriber gets the whole costmap as it is now (rospy shares one connection
         # among the subscribers of a topic: the first one leaves).
         self.costmap_sub.unregister()
