@@ -3,20 +3,21 @@
 #include "leader_follower/nav/costmap.hpp"
 #include "leader_follower/nav/local_planner.hpp"
 #include "leader_follower/nav/motion_check.hpp"
+#include "leader_follower/world/waffle.hpp"
 
 namespace leader_follower {
 namespace nav {
 
 // Names as in dwa_local_planner (DWAPlannerROS/...) where one exists.
 struct ControllerParams {
-  double max_vel_x = 0.26;               // m/s
-  double min_vel_x = -0.1;               // m/s, < 0: backing out at up to this speed
-  double max_vel_theta = 1.82;           // rad/s
-  double min_in_place_vel_theta = 0.3;   // rad/s, slowest useful turn on the spot
-  double acc_lim_x = 2.5;                // m/s^2
-  double acc_lim_theta = 3.2;            // rad/s^2
-  double xy_goal_tolerance = 0.10;       // m
-  double yaw_goal_tolerance = 0.17;      // rad
+  double max_vel_x = world::waffle::kMaxLinearSpeed;  // m/s
+  double min_vel_x = -0.1;                            // m/s, < 0: backing out at up to this speed
+  double max_vel_theta = world::waffle::kMaxAngularSpeed;  // rad/s
+  double min_in_place_vel_theta = 0.3;                     // rad/s, slowest useful turn on the spot
+  double acc_lim_x = 2.5;                                  // m/s^2
+  double acc_lim_theta = 3.2;                              // rad/s^2
+  double xy_goal_tolerance = 0.10;                         // m
+  double yaw_goal_tolerance = 0.17;                        // rad
   bool latch_xy_goal_tolerance = true;   // once within xy_goal_tolerance, only turn
   double lookahead_time = 1.5;           // s, lookahead distance = speed * lookahead_time ...
   double min_lookahead_dist = 0.25;      // m ... clamped to these bounds
