@@ -83,9 +83,13 @@ global_costmap:
   obstacle_range: 3.0
   # Laser rays clear obstacles up to this distance. Default 3.5 m.
   raytrace_range: 3.5
+  # Every scan clears the laser obstacles under the robot's footprint (costmap_2d's obstacle
+  # layer; also read as obstacle_layer/footprint_clearing_enabled). Default true.
+  footprint_clearing_enabled: true
   # The laser: LaserScan sources only; topic relative to the robot's namespace. Default: scan.
+  # marking: its hits mark obstacles; clearing: its rays clear them. Defaults true.
   observation_sources: scan
-  scan: {data_type: LaserScan, topic: scan}
+  scan: {data_type: LaserScan, topic: scan, marking: true, clearing: true}
 local_costmap:
   # ~local_costmap/costmap: the window of the costmap around the robot, for rviz, at most this
   # often (0: not published). Defaults 1.0 Hz, 3.0 m by 3.0 m.

@@ -40,7 +40,7 @@ lf_add_python_module(_nav SOURCES python_module.cpp LIBS leader_follower_nav)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_nav test/test_costmap.cpp test/test_planner.cpp
     test/test_controller.cpp test/test_navigator.cpp test/test_goal_check.cpp
-    test/test_motion_check.cpp
+    test/test_motion_check.cpp test/test_costmap_clearing.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   target_link_libraries(test_nav leader_follower_nav gtest_main)
   target_compile_definitions(test_nav PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

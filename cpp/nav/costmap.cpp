@@ -133,6 +133,25 @@ uint8_t Costmap::costAt(double x, double y) const {
   return cost(cx, cy);
 }
 
+void Costmap::updateLaser(const Pose2D& robot, const Point2D& origin,
+                          const std::vector<Beam>& beams) {
+  updateLaser(origin, beams);
+  if (params_.footprint_clearing_enabled) clearFootprint(robot);
+}
+
+void Costmap::clearFootprint(const Pose2D& pose) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  bool changed = false;
+  for (const Point2D& p : footprint_samples_) {
+    int cx = 0, cy = 0;
+    if (!worldToCell(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y, &cx, &cy)) continue;
+    uint8_t& marked = laser_marked_[index(cx, cy)];
+    changed = changed || marked;
+    marked = 0;
+  }
+  if (changed) recomputeLaserDistance();
+}
+
 void Costmap::updateLaser(const Point2D& origin, const std::vector<Beam>& beams) {
   int ox = 0, oy = 0;
   if (!worldToCell(origin.x, origin.y, &ox, &oy)) return;
@@ -145,7 +164,7 @@ void Costmap::updateLaser(const Point2D& origin, const std::vector<Beam>& beams)
     double dx = beam.end.x - origin.x, dy = beam.end.y - origin.y;
     const double length = std::hypot(dx, dy);
     if (!std::isfinite(length)) continue;
-    const double clear_length = std::min(length, params_.raytrace_range);
+    const double clear_length = params_.clearing ? std::min(length, params_.raytrace_range) : 0.0;
     const int steps = static_cast<int>(clear_length / (res * 0.5));
     for (int k = 0; k < steps; ++k) {
       const double t = k * res * 0.5 / std::max(length, 1e-9);
@@ -159,7 +178,7 @@ void Costmap::updateLaser(const Point2D& origin, const std::vector<Beam>& beams)
         changed = true;
       }
     }
-    if (!beam.hit || length > params_.obstacle_range) continue;
+    if (!params_.marking || !beam.hit || length > params_.obstacle_range) continue;
     int ex = 0, ey = 0;
     if (!worldToCell(beam.end.x, beam.end.y, &ex, &ey)) continue;
     const size_t i = index(ex, ey);

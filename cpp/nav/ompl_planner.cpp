@@ -118,13 +118,16 @@ std::string OmplPlanner::describe() const {
          " milestones, RRT-Connect around laser obstacles";
 }
 
-bool OmplPlanner::segmentFree(const Point2D& a, const Point2D& b, double min_distance) const {
+bool OmplPlanner::segmentFree(const Point2D& a, const Point2D& b, double min_distance,
+                              bool own_footprint) const {
   const double length = std::hypot(b.x - a.x, b.y - a.y);
   const int n = std::max(1, static_cast<int>(std::ceil(length / (0.5 * costmap_.resolution()))));
   for (int k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) / n;
-    if (costmap_.distanceAt(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)) <= min_distance)
-      return false;
+    const Point2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    const bool on_robot = own_footprint && t * length <= costmap_.circumscribedRadius();
+    const double d = on_robot ? costmap_.staticDistanceAt(p.x, p.y) : costmap_.distanceAt(p.x, p.y);
+    if (d <= min_distance) return false;
   }
   return true;
 }
@@ -135,7 +138,8 @@ const std::vector<int>& OmplPlanner::staticComponents() {
   return static_labels_;
 }
 
-bool OmplPlanner::connector(const Point2D& p, double radius, Point2D* out) const {
+bool OmplPlanner::connector(const Point2D& p, double radius, Point2D* out,
+                            bool own_footprint) const {
   if (costmap_.distanceAt(p.x, p.y) >= clearance_) {
     *out = p;
     return true;
@@ -157,7 +161,7 @@ bool OmplPlanner::connector(const Point2D& p, double radius, Point2D* out) const
   std::sort(candidates.begin(), candidates.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& candidate : candidates)
-    if (segmentFree(p, candidate.second, costmap_.inscribedRadius())) {
+    if (segmentFree(p, candidate.second, costmap_.inscribedRadius(), own_footprint)) {
       *out = candidate.second;
       return true;
     }
@@ -214,13 +218,15 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
                       ? "goal is in unknown space"
                       : "goal is in an obstacle");
   if (!costmap_.worldToCell(start.x, start.y, &cx, &cy)) return finish("start is outside the map");
-  if (costmap_.distance(cx, cy) <= costmap_.inscribedRadius())
+  // Laser obstacles at the start are the robot's own cells (marks left by whatever stood
+  // there before it): only the static map can put the start in an obstacle.
+  if (costmap_.staticDistance(cx, cy) <= costmap_.inscribedRadius())
     return finish("start is in an obstacle");
   Point2D start_c, goal_c;
   if (!connector(goal, params_.default_tolerance, &goal_c))
     return finish("no path: the goal is closer than " + std::to_string(clearance_) +
                   " m to obstacles and no clear cell is within default_tolerance");
-  if (!connector(start, std::max(params_.default_tolerance, 1.0), &start_c))
+  if (!connector(start, std::max(params_.default_tolerance, 1.0), &start_c, true))
     return finish("no path: the robot is boxed in (no clear cell within 1 m)");
   int sx = 0, sy = 0, gx = 0, gy = 0;
   costmap_.worldToCell(start_c.x, start_c.y, &sx, &sy);

@@ -44,7 +44,10 @@ nav::CostmapParams costmapParams(const py::kwargs& kwargs) {
                         {"raytrace_range", &P::raytrace_range},
                         {"footprint_padding", &P::footprint_padding},
                         {"scan_padding", &P::scan_padding}},
-                       {{"track_unknown_space", &P::track_unknown_space}});
+                       {{"track_unknown_space", &P::track_unknown_space},
+                        {"marking", &P::marking},
+                        {"clearing", &P::clearing},
+                        {"footprint_clearing_enabled", &P::footprint_clearing_enabled}});
 }
 
 nav::PlannerParams plannerParams(const py::kwargs& kwargs) {

@@ -157,8 +157,15 @@ void MoveBaseRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     const double a = yaw + msg->angle_min + i * msg->angle_increment;
     beams.push_back({{origin.x + length * std::cos(a), origin.y + length * std::sin(a)}, hit});
   }
+  Pose2D robot;
+  std::string error;
+  const bool have_robot = robotPose(&robot, &error);
   std::lock_guard<std::mutex> lock(mutex_);
-  if (costmap_) costmap_->updateLaser(origin, beams);
+  if (!costmap_) return;
+  if (have_robot)
+    costmap_->updateLaser(robot, origin, beams);
+  else
+    costmap_->updateLaser(origin, beams);
 }
 
 bool MoveBaseRos::robotPose(Pose2D* pose, std::string* error, bool* fresh) const {

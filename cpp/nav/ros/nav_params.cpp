@@ -271,9 +271,11 @@ void readObservationSources(Reader& r, const std::map<std::string, Layers>& laye
         if (type != "LaserScan")
           throw std::invalid_argument("parameter " + ns + "data_type = '" + type +
                                       "': only LaserScan observation sources are available here");
-        for (const char* k : {"sensor_frame", "marking", "clearing", "expected_update_rate",
-                              "observation_persistence", "inf_is_valid", "min_obstacle_height",
-                              "max_obstacle_height", "obstacle_range", "raytrace_range"})
+        r.flag(ns + "marking", &p->costmap.marking);
+        r.flag(ns + "clearing", &p->costmap.clearing);
+        for (const char* k :
+             {"sensor_frame", "expected_update_rate", "observation_persistence", "inf_is_valid",
+              "min_obstacle_height", "max_obstacle_height", "obstacle_range", "raytrace_range"})
           r.noEffect(ns + k);
         bool seen = false;
         for (const std::string& t : p->scan_topics) seen = seen || t == topic;
@@ -308,6 +310,8 @@ void readCostmaps(Reader& r, MoveBaseParams* p) {
   r.positive(r.pick(names(&Layers::inflation, "cost_scaling_factor")), &c.cost_scaling_factor);
   r.positive(r.pick(names(&Layers::obstacle, "obstacle_range")), &c.obstacle_range);
   r.positive(r.pick(names(&Layers::obstacle, "raytrace_range")), &c.raytrace_range);
+  r.flag(r.pick(names(&Layers::obstacle, "footprint_clearing_enabled")),
+         &c.footprint_clearing_enabled);
   std::vector<std::string> unknown_names = names(&Layers::obstacle, "track_unknown_space");
   for (const std::string& costmap : kCostmaps)
     unknown_names.push_back(costmap + "/" + layers[costmap].stat + "/track_unknown_space");
@@ -352,7 +356,6 @@ void readCostmaps(Reader& r, MoveBaseParams* p) {
                           "unknown_threshold",
                           "mark_threshold",
                           "publish_voxel_map",
-                          "footprint_clearing_enabled",
                           "trinary_value",
                           "use_maximum",
                           "first_map_only",
@@ -360,9 +363,9 @@ void readCostmaps(Reader& r, MoveBaseParams* p) {
       r.noEffect(costmap + "/" + k);
     for (const std::string& layer : {l.inflation, l.obstacle, l.stat}) {
       r.noEffect(costmap + "/" + layer + "/enabled");
-      for (const char* k : {"combination_method", "footprint_clearing_enabled",
-                            "max_obstacle_height", "lethal_cost_threshold", "trinary_value",
-                            "use_maximum", "first_map_only", "subscribe_to_updates"})
+      for (const char* k :
+           {"combination_method", "max_obstacle_height", "lethal_cost_threshold", "trinary_value",
+            "use_maximum", "first_map_only", "subscribe_to_updates"})
         r.noEffect(costmap + "/" + layer + "/" + k);
     }
   }

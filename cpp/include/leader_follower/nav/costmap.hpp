@@ -20,6 +20,12 @@ struct CostmapParams {
   int unknown_cost_value = -1;
   double obstacle_range = 3.0;  // m, laser hits farther than this are not marked
   double raytrace_range = 3.5;  // m, laser rays clear cells up to this distance
+  // costmap_2d's observation source flags: laser hits mark obstacles, laser rays clear them.
+  bool marking = true;
+  bool clearing = true;
+  // costmap_2d's obstacle_layer/footprint_clearing_enabled: the cells under the robot's
+  // footprint are never laser obstacles (the robot stands there), cleared on every scan.
+  bool footprint_clearing_enabled = true;
   Footprint footprint = waffleFootprint();
   // Margin kept from laser obstacles by footprintCollides: a hit marks the cell it falls in,
   // so the surface may lie anywhere in that cell (costmap_2d's name). Default 0.075 m.
@@ -83,6 +89,11 @@ class Costmap {
     bool hit = false;
   };
   void updateLaser(const Point2D& origin, const std::vector<Beam>& beams);
+  // The same from a robot at `robot` (its base): with footprint_clearing_enabled, the laser
+  // obstacles under its footprint are cleared afterwards.
+  void updateLaser(const Pose2D& robot, const Point2D& origin, const std::vector<Beam>& beams);
+  // Clears the laser obstacles in every cell the footprint at this pose covers.
+  void clearFootprint(const Pose2D& pose);
   // Removes every laser obstacle (and scan point) farther than keep_radius from center
   // (move_base's clear-costmap recovery keeps the ones close to the robot); 0 removes all.
   void clearLaserObstacles(const Point2D& center = {}, double keep_radius = 0.0);

@@ -45,8 +45,12 @@ class OmplPlanner : public GlobalPlanner {
   struct Ompl;
   // The nearest cell to p, within `radius`, that has clearance and a straight collision-free
   // segment to p; false when there is none.
-  bool connector(const Point2D& p, double radius, Point2D* out) const;
-  bool segmentFree(const Point2D& a, const Point2D& b, double min_distance) const;
+  // own_footprint: p is the robot's own position, so laser obstacles within its
+  // circumscribed radius are its own footprint's cells (move_base never counts the robot's
+  // cells as obstacles for the start); only the static map counts there.
+  bool connector(const Point2D& p, double radius, Point2D* out, bool own_footprint = false) const;
+  bool segmentFree(const Point2D& a, const Point2D& b, double min_distance,
+                   bool own_footprint = false) const;
   // Connected components of the static map alone (labelled once).
   const std::vector<int>& staticComponents();
   const std::vector<int>& components();
