@@ -57,20 +57,21 @@ class MissionTools(unittest.TestCase):
 
     def test_a_second_spawner_keeps_the_plates_attached(self):
         """What a respawned spawner does: no duplicate, no detach."""
+        names = sorted(face.name for face in course_layout().faces)
         states = []
         rospy.Subscriber('/world/state', WorldState, states.append)
-        wait_for(lambda: states and len(states[-1].plates) == 2, 'two plates in /world/state')
+        wait_for(lambda: states and len(states[-1].plates) == len(names),
+                 'the plates in /world/state')
         result = subprocess.run(
             ['rosrun', 'leader_follower', 'spawn_marker_on_robot', '__name:=spawn_again',
              '_stay_up:=false'], capture_output=True, text=True, timeout=60)
         output = result.stdout + result.stderr
         self.assertEqual(result.returncode, 0, output)
-        self.assertIn('leader_marker_front is attached to leader_tf/base_footprint already', output)
-        self.assertIn('leader_marker_back is attached to leader_tf/base_footprint already', output)
+        for name in names:
+            self.assertIn('%s is attached to leader_tf/base_footprint already' % name, output)
         count = len(states)
         wait_for(lambda: len(states) > count, 'a /world/state after the second spawner')
-        self.assertEqual(sorted(p.name for p in states[-1].plates),
-                         ['leader_marker_back', 'leader_marker_front'])
+        self.assertEqual(sorted(p.name for p in states[-1].plates), names)
 
     def test_spawner_says_when_the_service_is_missing(self):
         result = subprocess.run(
