@@ -66,15 +66,15 @@ class TrialsOnCluster:
     def __init__(self, client, specs, retries, progress):
         from distributed import Event
         self.client = client
-        self.session = f'run_trials-{uuid.uuid4().hex[:12]}'
+        self.call_id = f'run_trials-{uuid.uuid4().hex[:12]}'
         for spec in specs:
-            spec.session = self.session
+            spec.call_id = self.call_id
         self.runs = [Run(spec) for spec in specs]
         self.by_key = {}
         self.retries = retries
         self.progress = progress
         self.events = queue.Queue()
-        self.stop_event = Event(f'{self.session}-stop', client=client)
+        self.stop_event = Event(f'{self.call_id}-stop', client=client)
         self.stopping = False
         self.began = time.monotonic()
 
@@ -85,7 +85,7 @@ class TrialsOnCluster:
     def submit(self, run, avoid=None):
         workers = [a for a in self.client.scheduler_info().get('workers', {}) if a != avoid]
         number = len(run.attempts) + 1
-        run.key = f'{self.session}-{run.spec.label}-attempt{number}'.replace('/', '-')
+        run.key = f'{self.call_id}-{run.spec.label}-attempt{number}'.replace('/', '-')
         run.started = None
         self.by_key[run.key] = run
         run.future = self.client.submit(run_task, run.spec, run.key, key=run.key, pure=False,
@@ -94,7 +94,7 @@ class TrialsOnCluster:
 
     def run(self):
         """Returns (runs, interrupted)."""
-        self.client.subscribe_topic(self.session, lambda event: self.events.put(event[1]))
+        self.client.subscribe_topic(self.call_id, lambda event: self.events.put(event[1]))
         for run in self.runs:
             self.submit(run)
         try:
@@ -105,7 +105,7 @@ class TrialsOnCluster:
             self._interrupt()
             return self.runs, True
         finally:
-            self.client.unsubscribe_topic(self.session)
+            self.client.unsubscribe_topic(self.call_id)
         return self.runs, False
 
     def _step(self):

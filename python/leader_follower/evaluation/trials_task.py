@@ -38,7 +38,7 @@ class RunSpec:
     tour_arg: str = 'waypoints'
     timeout: float = 1800.0      # wall s
     base_port: int = 11611
-    session: str = ''            # one per run_trials call: events topic, stop event
+    call_id: str = ''            # one per run_trials call: events topic, stop event
     label: str = ''              # combination/run_i, for messages
 
 
@@ -70,14 +70,14 @@ def reserved_port(base_port, host):
 
 
 def claim_folder(spec, key):
-    """run_i, or run_i_2, run_i_3... when an earlier attempt of this session has run_i."""
+    """run_i, or run_i_2, run_i_3... when an earlier attempt of this run_trials call has run_i."""
     base = os.path.join(spec.out, spec.combination, f'run_{spec.index}')
     for number in range(1, 100):
         folder = base if number == 1 else f'{base}_{number}'
         marker = os.path.join(folder, 'attempt.json')
         try:
             with open(marker) as stream:
-                if json.load(stream).get('session') == spec.session:
+                if json.load(stream).get('call_id') == spec.call_id:
                     continue
         except (OSError, ValueError):
             pass
@@ -85,9 +85,9 @@ def claim_folder(spec, key):
         for stale in ('metrics.json', 'summary.txt'):
             with contextlib.suppress(FileNotFoundError):
                 os.unlink(os.path.join(folder, stale))
-        write_json(marker, {'session': spec.session, 'key': key})
+        write_json(marker, {'call_id': spec.call_id, 'key': key})
         return folder
-    raise RuntimeError(f'{base}: 99 attempts in one session')
+    raise RuntimeError(f'{base}: 99 attempts in one run_trials call')
 
 
 def _worker():
@@ -101,11 +101,11 @@ def _worker():
 
 
 def _stop_requested(spec, worker):
-    if worker is None or not spec.session:
+    if worker is None or not spec.call_id:
         return False
     from distributed import Event
     try:
-        return Event(f'{spec.session}-stop').is_set()
+        return Event(f'{spec.call_id}-stop').is_set()
     except Exception:  # noqa: B902 - a scheduler that is gone cannot ask for more runs
         return True
 
@@ -125,8 +125,8 @@ def run_task(spec, key=''):
     None, and 'reason': None, or why the run has no outcome of its own)."""
     name, address, host, worker = _worker()
     ros_ip = os.environ.get('ROS_IP', '127.0.0.1')
-    if worker is not None and spec.session:
-        worker.log_event(spec.session, {'event': 'start', 'key': key, 'name': name,
+    if worker is not None and spec.call_id:
+        worker.log_event(spec.call_id, {'event': 'start', 'key': key, 'name': name,
                                         'address': address, 'host': host,
                                         'label': spec.label, 'time': time.time()})
     if _stop_requested(spec, worker):
