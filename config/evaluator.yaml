@@ -8,8 +8,9 @@ leader: leader
 follower: follower
 
 # ArUco id of the leader's marker; a message on /fiducial_transforms containing it is a
-# detection. Default 0.
-fiducial_id: 0
+# detection. Default: the marker layout's (cpp/include/leader_follower/world/course_marker.hpp,
+# id 0).
+# fiducial_id: 0
 
 # Follower-leader distance band counted as "within target", [low, high] in m.
 # Default [0.5, 1.5].

@@ -2,6 +2,8 @@
 import dataclasses
 import math
 
+from leader_follower._core import course_marker
+
 
 class ConfigError(ValueError):
     """A parameter has a bad value; the text names the source, the key and the value."""
@@ -11,7 +13,7 @@ class ConfigError(ValueError):
 class EvaluatorConfig:
     leader: str = 'leader'
     follower: str = 'follower'
-    fiducial_id: int = 0
+    fiducial_id: int = course_marker.marker_id
     target_band: tuple = (0.5, 1.5)
     loss_timeout: float = 1.0
     room_tolerance: float = 0.4

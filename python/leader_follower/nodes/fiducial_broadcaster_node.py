@@ -3,6 +3,7 @@ import rospy
 import tf2_ros
 from geometry_msgs.msg import PoseStamped, TransformStamped
 
+from leader_follower._core import course_marker
 from leader_follower.fiducial_frames import Detection, FiducialFrames
 from leader_follower.goal_geometry import face_yaw_in_map
 from leader_follower.msg import FiducialTransformArray
@@ -14,7 +15,7 @@ class FiducialBroadcasterNode:
     def __init__(self):
         where = 'fiducial_broadcaster'
         self.frames = FiducialFrames(
-            marker_id=private('marker_id', 0, where),
+            marker_id=private('marker_id', course_marker.marker_id, where),
             child_frame=private('child_frame', 'fiducial_marker', where),
             per_id_frames=private('per_id_frames', True, where),
             default_parent=private('camera_frame', 'follower_tf/camera_rgb_optical_frame', where),
