@@ -2,24 +2,14 @@
 
 #include <cmath>
 
+#include "box_map.hpp"
 #include "leader_follower/nav/costmap.hpp"
 
 namespace leader_follower {
 namespace nav {
 namespace {
 
-// 4 m x 4 m, 0.05 m cells, walls on the border, one free interior.
-OccupancyMap boxMap() {
-  OccupancyMap map;
-  map.width = map.height = 80;
-  map.resolution = 0.05;
-  map.data.assign(80 * 80, OccupancyMap::kFree);
-  for (int i = 0; i < 80; ++i) {
-    map.data[i] = map.data[79 * 80 + i] = OccupancyMap::kOccupied;
-    map.data[i * 80] = map.data[i * 80 + 79] = OccupancyMap::kOccupied;
-  }
-  return map;
-}
+using test::boxMap;
 
 TEST(Costmap, RadiiComeFromTheWaffleFootprint) {
   EXPECT_NEAR(inscribedRadius(waffleFootprint()), 0.077, 1e-9);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "box_map.hpp"
 #include "leader_follower/nav/costmap.hpp"
 #include "leader_follower/nav/ompl_planner.hpp"
 
@@ -17,21 +18,10 @@ namespace leader_follower {
 namespace nav {
 namespace {
 
+using test::boxMap;
+
 constexpr double kLaserX = -0.064;  // base_scan in base_footprint (Waffle)
 constexpr double kRangeMin = 0.12, kRangeMax = 3.5;
-
-// 4 m x 4 m, 0.05 m cells, walls on the border: free space is [0.05, 3.95]^2.
-OccupancyMap boxMap() {
-  OccupancyMap map;
-  map.width = map.height = 80;
-  map.resolution = 0.05;
-  map.data.assign(80 * 80, OccupancyMap::kFree);
-  for (int i = 0; i < 80; ++i) {
-    map.data[i] = map.data[79 * 80 + i] = OccupancyMap::kOccupied;
-    map.data[i * 80] = map.data[i * 80 + 79] = OccupancyMap::kOccupied;
-  }
-  return map;
-}
 
 // Distance along the ray (o, direction d) to the axis-aligned box [lo, hi], or infinity.
 double rayBox(const Point2D& o, const Point2D& d, const Point2D& lo, const Point2D& hi) {

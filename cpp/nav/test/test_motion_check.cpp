@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "box_map.hpp"
 #include "leader_follower/nav/controller.hpp"
 #include "leader_follower/nav/motion_check.hpp"
 #include "leader_follower/nav/unicycle.hpp"
@@ -10,18 +11,7 @@ namespace leader_follower {
 namespace nav {
 namespace {
 
-// 4 m x 4 m, 0.05 m cells, walls on the border (inner faces at 0.05 and 3.95 m).
-OccupancyMap boxMap() {
-  OccupancyMap map;
-  map.width = map.height = 80;
-  map.resolution = 0.05;
-  map.data.assign(80 * 80, OccupancyMap::kFree);
-  for (int i = 0; i < 80; ++i) {
-    map.data[i] = map.data[79 * 80 + i] = OccupancyMap::kOccupied;
-    map.data[i * 80] = map.data[i * 80 + 79] = OccupancyMap::kOccupied;
-  }
-  return map;
-}
+using test::boxMap;
 
 constexpr double kWall = 0.05;   // inner face of the west wall
 constexpr double kRear = 0.205;  // the footprint's rear edge behind the centre
