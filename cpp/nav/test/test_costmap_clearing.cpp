@@ -22,6 +22,9 @@ using test::boxMap;
 
 constexpr double kLaserX = -0.064;  // base_scan in base_footprint (Waffle)
 constexpr double kRangeMin = 0.12, kRangeMax = 3.5;
+// Where the scans of most cases are taken, and where the robot they see stands first.
+constexpr Pose2D kObserver{0.8, 2.0, 0.0};
+constexpr Point2D kOther{1.8, 2.0};
 
 // Distance along the ray (o, direction d) to the axis-aligned box [lo, hi], or infinity.
 double rayBox(const Point2D& o, const Point2D& d, const Point2D& lo, const Point2D& hi) {
@@ -60,6 +63,13 @@ std::vector<Costmap::Beam> scan(const Pose2D& robot, const Point2D& other, Point
   return beams;
 }
 
+// Feeds the costmap the scan of `robot` seeing the other robot at `other`.
+void scanFrom(Costmap* costmap, const Pose2D& robot, const Point2D& other) {
+  Point2D origin;
+  const std::vector<Costmap::Beam> beams = scan(robot, other, &origin);
+  costmap->updateLaser(robot, origin, beams);
+}
+
 int marksNear(const Costmap& costmap, const Point2D& p, double radius) {
   int n = 0;
   for (int cy = 0; cy < costmap.height(); ++cy)
@@ -73,35 +83,29 @@ int marksNear(const Costmap& costmap, const Point2D& p, double radius) {
 
 TEST(CostmapClearing, AMarkedRobotThatMovesAwayIsClearedByLaterScans) {
   Costmap costmap(boxMap(), CostmapParams());
-  const Pose2D follower{0.8, 2.0, 0.0};
-  Point2D origin;
-  const Point2D before{1.8, 2.0}, after{3.0, 3.2};
-  costmap.updateLaser(follower, origin, scan(follower, before, &origin));
-  ASSERT_GT(marksNear(costmap, before, 0.3), 0);
-  costmap.updateLaser(follower, origin, scan(follower, after, &origin));
-  EXPECT_EQ(marksNear(costmap, before, 0.3), 0);
+  const Point2D after{3.0, 3.2};
+  scanFrom(&costmap, kObserver, kOther);
+  ASSERT_GT(marksNear(costmap, kOther, 0.3), 0);
+  scanFrom(&costmap, kObserver, after);
+  EXPECT_EQ(marksNear(costmap, kOther, 0.3), 0);
   EXPECT_GT(marksNear(costmap, after, 0.3), 0);
-  EXPECT_GT(costmap.distanceAt(before.x, before.y), 0.5);
+  EXPECT_GT(costmap.distanceAt(kOther.x, kOther.y), 0.5);
 }
 
 TEST(CostmapClearing, WithoutClearingAMovedRobotStaysMarked) {
   CostmapParams params;
   params.clearing = false;
   Costmap costmap(boxMap(), params);
-  const Pose2D follower{0.8, 2.0, 0.0};
-  Point2D origin;
-  costmap.updateLaser(follower, origin, scan(follower, {1.8, 2.0}, &origin));
-  costmap.updateLaser(follower, origin, scan(follower, {3.0, 3.2}, &origin));
-  EXPECT_GT(marksNear(costmap, {1.8, 2.0}, 0.3), 0);
+  scanFrom(&costmap, kObserver, kOther);
+  scanFrom(&costmap, kObserver, {3.0, 3.2});
+  EXPECT_GT(marksNear(costmap, kOther, 0.3), 0);
 }
 
 TEST(CostmapClearing, WithoutMarkingHitsOnlyClear) {
   CostmapParams params;
   params.marking = false;
   Costmap costmap(boxMap(), params);
-  const Pose2D follower{0.8, 2.0, 0.0};
-  Point2D origin;
-  costmap.updateLaser(follower, origin, scan(follower, {1.8, 2.0}, &origin));
+  scanFrom(&costmap, kObserver, kOther);
   EXPECT_EQ(costmap.laserObstacleCount(), 0u);
 }
 
@@ -113,10 +117,8 @@ TEST(CostmapClearing, FootprintClearingFreesTheCellsUnderTheRobot) {
     CostmapParams params;
     params.footprint_clearing_enabled = enabled;
     Costmap costmap(boxMap(), params);
-    const Pose2D seen_from{0.8, 2.0, 0.0};
-    Point2D origin;
-    costmap.updateLaser(seen_from, origin, scan(seen_from, {1.8, 2.0}, &origin));
-    ASSERT_GT(marksNear(costmap, {1.8, 2.0}, 0.3), 0);
+    scanFrom(&costmap, kObserver, kOther);
+    ASSERT_GT(marksNear(costmap, kOther, 0.3), 0);
     const Pose2D on_trail{1.75, 2.0, 0.0};
     ASSERT_TRUE(costmap.footprintCollides(on_trail, false));
     costmap.updateLaser(on_trail, {on_trail.x + kLaserX, on_trail.y}, {});
@@ -131,8 +133,7 @@ TEST(CostmapClearing, TheFollowerOnTheLeadersTrailNeverStandsInAnObstacle) {
   Costmap costmap(boxMap(), CostmapParams());
   for (double x = 0.6; x <= 2.4; x += 0.05) {
     const Pose2D follower{x, 2.0, 0.0};
-    Point2D origin;
-    costmap.updateLaser(follower, origin, scan(follower, {x + 1.0, 2.0}, &origin));
+    scanFrom(&costmap, follower, {x + 1.0, 2.0});
     ASSERT_FALSE(costmap.footprintCollides(follower, false)) << "at x " << x;
     EXPECT_GT(costmap.distanceAt(x, 2.0), costmap.inscribedRadius()) << "at x " << x;
   }
@@ -145,9 +146,7 @@ TEST(CostmapClearing, AStartInsideCellsMarkedUnderTheFootprintPlans) {
   CostmapParams params;
   params.footprint_clearing_enabled = false;
   Costmap costmap(boxMap(), params);
-  const Pose2D seen_from{0.8, 2.0, 0.0};
-  Point2D origin;
-  costmap.updateLaser(seen_from, origin, scan(seen_from, {1.8, 2.0}, &origin));
+  scanFrom(&costmap, kObserver, kOther);
   // Marks on both sides of the start, as a scan from a shifted pose estimate would leave.
   costmap.updateLaser({2.0, 2.0}, {{{1.62, 2.0}, true}, {{1.68, 2.06}, true}});
   const Point2D start{1.66, 2.0};
