@@ -63,12 +63,50 @@ function(lf_add_python_module name)
   install(TARGETS ${name} LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 endfunction()
 
+# lf_add_core_library(<name> SOURCES ... LIBS ...): a ROS-free library with the package's
+# include directory, linked to LIBS (with their PUBLIC/PRIVATE words), position-independent
+# (the Python modules and nodelets link it), installed.
+function(lf_add_core_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${LF_INCLUDE_DIR})
+  target_link_libraries(${name} ${ARG_LIBS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  install(TARGETS ${name}
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endfunction()
+
 # lf_add_ros_target(<target>): include paths, message dependencies and catkin libraries
 # for a node or nodelet (never for a ROS-free core library).
 function(lf_add_ros_target target)
   target_include_directories(${target} PRIVATE ${LF_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})
   target_link_libraries(${target} ${catkin_LIBRARIES})
   add_dependencies(${target} ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+endfunction()
+
+# lf_add_ros_edge(<component> NODE <name> SOURCES ... LIBS ...): a component's ROS edge as
+# the library leader_follower_<component>_ros (SOURCES, linked to LIBS), shared by the node
+# <name> (ros/<name>_node.cpp) and the nodelet library leader_follower_<component>_nodelets
+# (ros/<name>_nodelet.cpp); installs all three.
+function(lf_add_ros_edge component)
+  cmake_parse_arguments(ARG "" "NODE" "SOURCES;LIBS" ${ARGN})
+  set(edge leader_follower_${component}_ros)
+  set(nodelets leader_follower_${component}_nodelets)
+  add_library(${edge} ${ARG_SOURCES})
+  lf_add_ros_target(${edge})
+  target_link_libraries(${edge} ${ARG_LIBS})
+  set_target_properties(${edge} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_executable(${ARG_NODE} ros/${ARG_NODE}_node.cpp)
+  add_library(${nodelets} ros/${ARG_NODE}_nodelet.cpp)
+  foreach(target ${ARG_NODE} ${nodelets})
+    lf_add_ros_target(${target})
+    target_link_libraries(${target} ${edge})
+  endforeach()
+  install(TARGETS ${edge} ${nodelets}
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(TARGETS ${ARG_NODE} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
 
 foreach(component ${LF_COMPONENTS})

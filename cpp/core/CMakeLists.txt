@@ -1,13 +1,6 @@
-add_library(leader_follower_core
-  atomic_file.cpp
-  drop_window.cpp
-  occupancy_map.cpp)
-target_include_directories(leader_follower_core PUBLIC ${LF_INCLUDE_DIR})
-target_link_libraries(leader_follower_core PUBLIC yaml-cpp opencv_core opencv_imgcodecs)
-set_target_properties(leader_follower_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-install(TARGETS leader_follower_core
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+lf_add_core_library(leader_follower_core
+  SOURCES atomic_file.cpp drop_window.cpp occupancy_map.cpp
+  LIBS PUBLIC yaml-cpp opencv_core opencv_imgcodecs)
 
 lf_add_python_module(_core SOURCES python_module.cpp LIBS leader_follower_core)
 

@@ -1,4 +1,4 @@
-add_library(leader_follower_nav
+lf_add_core_library(leader_follower_nav SOURCES
   costmap.cpp
   grid_planner.cpp
   ompl_planner.cpp
@@ -10,32 +10,12 @@ add_library(leader_follower_nav
   plugins.cpp
   make_plan.cpp
   goal_check.cpp
-  grid_update.cpp)
-target_include_directories(leader_follower_nav PUBLIC ${LF_INCLUDE_DIR})
+  grid_update.cpp
+  LIBS PUBLIC leader_follower_core opencv_imgproc ${OMPL_LIBRARIES})
 target_include_directories(leader_follower_nav SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(leader_follower_nav PUBLIC leader_follower_core opencv_imgproc
-  ${OMPL_LIBRARIES})
-set_target_properties(leader_follower_nav PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The ROS edge, shared by the node and the nodelet.
-add_library(leader_follower_nav_ros ros/move_base_ros.cpp ros/nav_params.cpp
-  ros/costmap_publisher.cpp)
-lf_add_ros_target(leader_follower_nav_ros)
-target_link_libraries(leader_follower_nav_ros leader_follower_nav)
-set_target_properties(leader_follower_nav_ros PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-add_executable(move_base ros/move_base_node.cpp)
-lf_add_ros_target(move_base)
-target_link_libraries(move_base leader_follower_nav_ros)
-
-add_library(leader_follower_nav_nodelets ros/move_base_nodelet.cpp)
-lf_add_ros_target(leader_follower_nav_nodelets)
-target_link_libraries(leader_follower_nav_nodelets leader_follower_nav_ros)
-
-install(TARGETS leader_follower_nav leader_follower_nav_ros leader_follower_nav_nodelets
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS move_base RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+lf_add_ros_edge(nav NODE move_base LIBS leader_follower_nav
+  SOURCES ros/move_base_ros.cpp ros/nav_params.cpp ros/costmap_publisher.cpp)
 
 lf_add_python_module(_nav SOURCES python_module.cpp LIBS leader_follower_nav)
 

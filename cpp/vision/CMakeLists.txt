@@ -4,33 +4,16 @@ target_include_directories(leader_follower_aruco_compat PUBLIC ${LF_INCLUDE_DIR}
 target_link_libraries(leader_follower_aruco_compat PUBLIC opencv_core opencv_aruco)
 set_target_properties(leader_follower_aruco_compat PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_library(leader_follower_renderer
-  appearance.cpp
-  camera_effects.cpp
-  marker_texture.cpp
-  renderer.cpp
-  renderer_objects.cpp
-  scene.cpp)
-target_include_directories(leader_follower_renderer PUBLIC ${LF_INCLUDE_DIR})
-target_link_libraries(leader_follower_renderer
-  PUBLIC leader_follower_core Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE opencv_calib3d leader_follower_aruco_compat yaml-cpp)
+lf_add_core_library(leader_follower_renderer
+  SOURCES appearance.cpp camera_effects.cpp marker_texture.cpp renderer.cpp
+    renderer_objects.cpp scene.cpp
+  LIBS PUBLIC leader_follower_core Eigen3::Eigen opencv_core opencv_imgproc
+    PRIVATE opencv_calib3d leader_follower_aruco_compat yaml-cpp)
 
-add_library(leader_follower_detector
-  corner_refine.cpp
-  detector.cpp
-  fiducial_params.cpp
-  input_check.cpp)
-target_include_directories(leader_follower_detector PUBLIC ${LF_INCLUDE_DIR})
-target_link_libraries(leader_follower_detector
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
-  PRIVATE leader_follower_aruco_compat)
-
-set_target_properties(leader_follower_renderer leader_follower_detector PROPERTIES
-  POSITION_INDEPENDENT_CODE ON)
-install(TARGETS leader_follower_renderer leader_follower_detector
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+lf_add_core_library(leader_follower_detector
+  SOURCES corner_refine.cpp detector.cpp fiducial_params.cpp input_check.cpp
+  LIBS PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
+    PRIVATE leader_follower_aruco_compat)
 
 # The ROS edge: both nodelets in one library; each node loads its nodelet in-process.
 add_library(leader_follower_vision_nodelets ros/camera_nodelet.cpp ros/camera_parameters.cpp
