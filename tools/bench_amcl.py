@@ -14,13 +14,12 @@ import math
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import time
 
 from leader_follower import _localization, _world
 from leader_follower._core import waffle
-from leader_follower.machine_info import cpu_model
+from leader_follower.machine_info import commit, cpu_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WORLD = os.path.join(REPO, 'config', 'worlds', 'small_house.yaml')
@@ -70,14 +69,6 @@ def percentile(values, q):
     return ordered[min(len(ordered) - 1, int(math.ceil(q / 100.0 * len(ordered))) - 1)]
 
 
-def commit():
-    try:
-        return subprocess.run(['git', '-C', REPO, 'rev-parse', '--short', 'HEAD'],
-                              capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return 'unknown'
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     parser.add_argument('--particles', type=int, nargs='+',
@@ -90,7 +81,7 @@ def main():
     print('command: /usr/bin/python3 tools/bench_amcl.py ' + ' '.join(sys.argv[1:]))
     print('machine: %s, %s, %d CPUs, load average %.1f, Python %s, commit %s' % (
         platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
-        platform.python_version(), commit()))
+        platform.python_version(), commit(REPO)))
     print(f'{len(samples) - 1} updates per row, {args.beams} beams, small house, '
           'CPU time of one thread')
     print('%-17s %9s %8s %8s %8s' % ('model', 'particles', 'median', 'p95', 'mean'))

@@ -21,7 +21,7 @@ import time
 import yaml
 
 from leader_follower import _nav
-from leader_follower.machine_info import cpu_model
+from leader_follower.machine_info import commit, cpu_model
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STRESS = os.path.join(REPO, 'test', 'fixtures', 'nav_stress')
@@ -291,9 +291,7 @@ def print_header():
     print(f"machine: {platform.node()} {cpu_model()}, {os.cpu_count()} cpus, Python "
           f"{platform.python_version()}, {platform.platform()}, load average "
           f"{os.getloadavg()[0]:.1f}")
-    commit = subprocess.run(['git', '-C', REPO, 'rev-parse', '--short', 'HEAD'],
-                            capture_output=True, text=True, check=False).stdout.strip()
-    print(f"commit: {commit or 'unknown'}")
+    print(f"commit: {commit(REPO)}")
 
 
 def main():

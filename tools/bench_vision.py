@@ -19,7 +19,6 @@ import math
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import time
 
@@ -28,7 +27,7 @@ import yaml
 
 from leader_follower import _vision
 from leader_follower.marker_layout import course_layout
-from leader_follower.machine_info import cpu_model
+from leader_follower.machine_info import commit, cpu_model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -68,14 +67,6 @@ def r200(renderer, camera):
             'brightness', 'auto_exposure', 'exposure_target', 'exposure_speed',
             'exposure_min_gain', 'exposure_max_gain']
     renderer.set_effects(offset=c['brightness_offset'], **{k: c[k] for k in keys})
-
-
-def commit():
-    try:
-        return subprocess.run(['git', '-C', ROOT, 'rev-parse', '--short', 'HEAD'],
-                              capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return 'unknown'
 
 
 def percentile(values, q):
@@ -175,7 +166,7 @@ def main():
     print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
     print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s; '
           'commit %s' % (platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
-                         platform.python_version(), commit()))
+                         platform.python_version(), commit(ROOT)))
     for size, effects in (((640, 480), False), ((1280, 960), False), ((640, 480), True)):
         if effects:
             renderer = _vision.Renderer.from_world_file(args.world)

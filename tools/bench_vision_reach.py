@@ -19,7 +19,6 @@ import argparse
 import math
 import os
 import platform
-import subprocess
 import sys
 import tempfile
 
@@ -29,7 +28,7 @@ import yaml
 from leader_follower import _vision
 from leader_follower._core import course_marker, waffle
 from leader_follower.marker_layout import course_layout
-from leader_follower.machine_info import cpu_model
+from leader_follower.machine_info import commit, cpu_model
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DISTANCES = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0]
@@ -146,14 +145,6 @@ def reach(rows, key):
     return best
 
 
-def commit():
-    try:
-        return subprocess.run(['git', '-C', ROOT, 'rev-parse', '--short', 'HEAD'],
-                              capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return 'unknown'
-
-
 def plot(results, path):
     import matplotlib
     matplotlib.use('Agg')
@@ -198,7 +189,7 @@ def main():
     print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
     print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s; '
           'commit %s' % (platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
-                         platform.python_version(), commit()))
+                         platform.python_version(), commit(ROOT)))
     results = {}
     with tempfile.TemporaryDirectory() as folder:
         map_yaml = empty_room(folder)

@@ -1,5 +1,6 @@
-"""What the benchmark scripts print about the machine they ran on."""
+"""What the benchmark scripts print about the machine and the code they ran on."""
 import platform
+import subprocess
 
 
 def cpu_model():
@@ -12,3 +13,12 @@ def cpu_model():
     except OSError:
         pass
     return platform.machine()
+
+
+def commit(repo):
+    """The short hash of the checkout at `repo`, or 'unknown' outside a git checkout."""
+    try:
+        return subprocess.run(['git', '-C', repo, 'rev-parse', '--short', 'HEAD'],
+                              capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return 'unknown'
