@@ -1,8 +1,6 @@
 #include <cv_bridge/cv_bridge.h>
-#include <leader_follower/DropMessages.h>
 #include <leader_follower/FiducialArray.h>
 #include <leader_follower/FiducialTransformArray.h>
-#include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -16,9 +14,9 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <pluginlib/class_list_macros.hpp>
-#include <random>
 
-#include "leader_follower/core/drop_window.hpp"
+#include "leader_follower/ros/checked_nodelet.hpp"
+#include "leader_follower/ros/drop_service.hpp"
 #include "leader_follower/ros/lockstep_participant.hpp"
 #include "leader_follower/vision/detector.hpp"
 #include "leader_follower/vision/input_check.hpp"
@@ -29,21 +27,9 @@ namespace vision {
 // aruco_detect's node: same topics, parameters and message fields; the pose maths is in
 // FiducialDetector. ~drop_detections (DropMessages) leaves a share of the images without
 // any output for a while, fraction 1 as a stalled detector (fault injection).
-class ArucoDetectNodelet : public nodelet::Nodelet {
- public:
-  // A bad parameter is logged in one line and thrown: the nodelet does not load (`nodelet
-  // load` exits non-zero, which ends a launch that requires it).
-  void onInit() override {
-    try {
-      init();
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s", e.what());
-      throw;
-    }
-  }
-
+class ArucoDetectNodelet : public CheckedNodelet {
  private:
-  void init() {
+  void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     const DetectorConfig config = readConfig(pnh);
@@ -57,7 +43,7 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
                               ros::TransportHints().tcpNoDelay());
     lockstep_ = std::make_unique<LockstepParticipant>(nh, pnh.getNamespace(),
                                                       std::vector<ros::Subscriber>{image_sub_});
-    drop_service_ = pnh.advertiseService("drop_detections", &ArucoDetectNodelet::onDrop, this);
+    drops_.advertise(pnh, "drop_detections", 1u);
     NODELET_INFO("aruco_detect: dictionary %d, fiducial_len %.3f m, listening on %s",
                  config.dictionary, config.fiducial_len, image_sub_.getTopic().c_str());
   }
@@ -140,30 +126,9 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
     return (*keep)->image;
   }
 
-  bool onDrop(DropMessages::Request& req, DropMessages::Response& res) {
-    std::lock_guard<std::mutex> lock(fault_mutex_);
-    const std::string error = drops_.open(ros::Time::now().toSec(), req.fraction, req.duration);
-    res.success = error.empty();
-    res.message = error.empty() ? "no output for a share " + std::to_string(req.fraction) +
-                                      " of the images for " + std::to_string(req.duration) + " s"
-                                : error;
-    if (error.empty())
-      NODELET_WARN(
-          "aruco_detect: fault injection: no output for a share %.2f of the images "
-          "for %.1f s",
-          req.fraction, req.duration);
-    return true;
-  }
-
-  bool faultDrops(double stamp) {
-    std::lock_guard<std::mutex> lock(fault_mutex_);
-    if (!drops_.active(stamp)) return false;
-    return drops_.drop(stamp, std::uniform_real_distribution<double>(0.0, 1.0)(fault_rng_));
-  }
-
   void onImage(const sensor_msgs::ImageConstPtr& msg) {
     LockstepParticipant::Scope ack(lockstep_.get(), msg->header.stamp);
-    if (faultDrops(msg->header.stamp.toSec())) return;
+    if (drops_.drops(msg->header.stamp.toSec())) return;
     std::vector<FiducialDetection> found;
     bool bgr = false;
     cv_bridge::CvImageConstPtr keep;
@@ -282,10 +247,7 @@ class ArucoDetectNodelet : public nodelet::Nodelet {
   ros::Publisher vertices_pub_, transforms_pub_, images_pub_;
   ros::Subscriber info_sub_, image_sub_;
   std::unique_ptr<LockstepParticipant> lockstep_;  // each image taken in, each detection out
-  ros::ServiceServer drop_service_;
-  std::mutex fault_mutex_;
-  DropWindow drops_;
-  std::mt19937 fault_rng_{1u};
+  DropService drops_{"aruco_detect", "no output for", "images"};
 };
 
 }  // namespace vision

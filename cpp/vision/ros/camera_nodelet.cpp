@@ -1,7 +1,5 @@
 #include <geometry_msgs/Pose.h>
-#include <leader_follower/DropMessages.h>
 #include <leader_follower/WorldState.h>
-#include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -10,15 +8,14 @@
 
 #include <boost/make_shared.hpp>
 #include <memory>
-#include <mutex>
 #include <pluginlib/class_list_macros.hpp>
-#include <random>
 #include <set>
 
 #include "camera_parameters.hpp"
 #include "leader_follower/core/config_error.hpp"
-#include "leader_follower/core/drop_window.hpp"
 #include "leader_follower/core/occupancy_map.hpp"
+#include "leader_follower/ros/checked_nodelet.hpp"
+#include "leader_follower/ros/drop_service.hpp"
 #include "leader_follower/ros/lockstep_participant.hpp"
 #include "leader_follower/vision/frame_schedule.hpp"
 #include "leader_follower/vision/renderer.hpp"
@@ -64,21 +61,9 @@ Eigen::Isometry3d movedOn(const Eigen::Isometry3d& pose, const geometry_msgs::Tw
 // the capture-to-publish latency. The sensor effects and distortion are the renderer's.
 // ~drop_frames (DropMessages) drops a share of the captured frames for a while (fault
 // injection).
-class CameraNodelet : public nodelet::Nodelet {
- public:
-  // A bad parameter or world file is logged in one line and thrown: the nodelet does not load
-  // (`nodelet load` exits non-zero, which ends a launch that requires it).
-  void onInit() override {
-    try {
-      init();
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s", e.what());
-      throw;
-    }
-  }
-
+class CameraNodelet : public CheckedNodelet {
  private:
-  void init() {
+  void init() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     std::string ns = nh.getNamespace();
@@ -113,8 +98,7 @@ class CameraNodelet : public nodelet::Nodelet {
                               ros::TransportHints().tcpNoDelay());
     lockstep_ = std::make_unique<LockstepParticipant>(nh, pnh.getNamespace(),
                                                       std::vector<ros::Subscriber>{state_sub_});
-    fault_rng_.seed(static_cast<unsigned>(pnh.param("seed", 0)) + 1u);
-    drop_service_ = pnh.advertiseService("drop_frames", &CameraNodelet::onDropFrames, this);
+    drops_.advertise(pnh, "drop_frames", static_cast<unsigned>(pnh.param("seed", 0)) + 1u);
     NODELET_INFO("camera: %dx%d at %.1f Hz (sim time) for robot '%s', world %s, effects %s",
                  camera_.width, camera_.height, params.timing.rate, robot_.c_str(),
                  params.world_file.c_str(), params.effects_on ? "on" : "off");
@@ -175,7 +159,7 @@ class CameraNodelet : public nodelet::Nodelet {
     publishDue(stamp);
     double capture = 0.0;
     if (!lookUpMount() || !schedule_->capture(stamp, &capture)) return;
-    if (faultDrops(capture)) return;
+    if (drops_.drops(capture)) return;
     if (image_pub_.getNumSubscribers() == 0 && info_pub_.getNumSubscribers() == 0) return;
     sensor_msgs::ImagePtr image = renderAt(*state, capture);
     if (!image) return;
@@ -184,25 +168,6 @@ class CameraNodelet : public nodelet::Nodelet {
       publishDue(stamp);
     else if (!release_armed_ && !(lockstep_ && lockstep_->active()))
       armReleaseTimer(publish);
-  }
-
-  bool onDropFrames(DropMessages::Request& req, DropMessages::Response& res) {
-    std::lock_guard<std::mutex> lock(fault_mutex_);
-    const std::string error = drops_.open(ros::Time::now().toSec(), req.fraction, req.duration);
-    res.success = error.empty();
-    res.message = error.empty() ? "dropping " + std::to_string(req.fraction) +
-                                      " of the frames for " + std::to_string(req.duration) + " s"
-                                : error;
-    if (error.empty())
-      NODELET_WARN("camera: fault injection: dropping a share %.2f of the frames for %.1f s",
-                   req.fraction, req.duration);
-    return true;
-  }
-
-  bool faultDrops(double capture) {
-    std::lock_guard<std::mutex> lock(fault_mutex_);
-    if (!drops_.active(capture)) return false;
-    return drops_.drop(capture, std::uniform_real_distribution<double>(0.0, 1.0)(fault_rng_));
   }
 
   // The scene of `state` moved on by each robot's velocity to the capture instant.
@@ -291,10 +256,7 @@ class CameraNodelet : public nodelet::Nodelet {
   ros::Publisher image_pub_, info_pub_;
   ros::Subscriber state_sub_;
   std::unique_ptr<LockstepParticipant> lockstep_;  // each state taken in, each image out
-  ros::ServiceServer drop_service_;
-  std::mutex fault_mutex_;
-  DropWindow drops_;
-  std::mt19937 fault_rng_;
+  DropService drops_{"camera", "dropping", "frames"};
 };
 
 }  // namespace vision
