@@ -28,16 +28,9 @@ import yaml
 from leader_follower import _vision
 from leader_follower.marker_layout import course_layout
 from leader_follower.machine_info import commit, cpu_model
+from leader_follower.transforms import planar_matrix
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def planar(x, y, yaw):
-    pose = np.eye(4)
-    c, s = math.cos(yaw), math.sin(yaw)
-    pose[:2, :2] = [[c, -s], [s, c]]
-    pose[0, 3], pose[1, 3] = x, y
-    return pose
 
 
 def scenes(count, start, gap):
@@ -49,8 +42,9 @@ def scenes(count, start, gap):
         a = 0.6 * math.sin(2 * math.pi * i / count)
         turn = 0.6 * 2 * math.pi / count * math.cos(2 * math.pi * i / count) * 30.0
         fx, fy = start[0] + 0.3 * math.sin(2 * math.pi * i / count), start[1]
-        follower = planar(fx, fy, a)
-        leader = planar(fx + gap * math.cos(a), fy + gap * math.sin(a), a + 0.2 * math.sin(i))
+        follower = planar_matrix(fx, fy, a)
+        leader = planar_matrix(fx + gap * math.cos(a), fy + gap * math.sin(a),
+                               a + 0.2 * math.sin(i))
         camera_in_map = follower @ mount
         motion = _vision.camera_motion(camera_in_map, follower[:3, 3],
                                        np.array([0.2 * math.cos(a), 0.2 * math.sin(a), 0.0]),

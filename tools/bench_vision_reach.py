@@ -29,6 +29,7 @@ from leader_follower import _vision
 from leader_follower._core import course_marker, waffle
 from leader_follower.marker_layout import course_layout
 from leader_follower.machine_info import commit, cpu_model
+from leader_follower.transforms import planar_matrix
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DISTANCES = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0]
@@ -48,14 +49,6 @@ def empty_room(folder, size_m=16.0, resolution=0.05):
                         'origin': [-size_m / 2, -size_m / 2, 0.0], 'negate': 0,
                         'occupied_thresh': 0.65, 'free_thresh': 0.196}, f)
     return os.path.join(folder, 'room.yaml')
-
-
-def planar(x, y, yaw):
-    pose = np.eye(4)
-    c, s = math.cos(yaw), math.sin(yaw)
-    pose[:2, :2] = [[c, -s], [s, c]]
-    pose[0, 3], pose[1, 3] = x, y
-    return pose
 
 
 def camera_config(effects):
@@ -89,14 +82,14 @@ class Bench:
         self.plates = [_vision.MarkerPlate('leader', self.plate_offset)]
 
     def view(self, distance, angle_deg, lateral):
-        follower = planar(0.0, 0.0, 0.0)
+        follower = planar_matrix(0.0, 0.0, 0.0)
         camera_in_map = follower @ self.mount
         cam = camera_in_map[:3, 3]
         yaw = math.radians(angle_deg)  # the back plate looks along -x of the leader
         offset_xy = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
                              ) @ self.plate_offset[:2, 3]
         plate_xy = np.array([cam[0] + distance, cam[1] + lateral])
-        leader = planar(*(plate_xy - offset_xy), yaw)
+        leader = planar_matrix(*(plate_xy - offset_xy), yaw)
         truth = np.linalg.inv(camera_in_map) @ leader @ self.plate_offset
         return [('follower', follower), ('leader', leader)], camera_in_map, truth
 

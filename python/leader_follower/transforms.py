@@ -95,3 +95,12 @@ def inverse(a):
     t, q = a
     qi = quaternion_conjugate(normalize_quaternion(q))
     return tuple(-(rotation_matrix(qi) @ np.asarray(t, dtype=float))), qi
+
+
+def planar_matrix(x, y, yaw):
+    """The 4x4 homogeneous matrix of a pose in the plane (the renderer's form of a pose)."""
+    pose = np.eye(4)
+    c, s = math.cos(yaw), math.sin(yaw)
+    pose[:2, :2] = [[c, -s], [s, c]]
+    pose[0, 3], pose[1, 3] = x, y
+    return pose

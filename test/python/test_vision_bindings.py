@@ -8,25 +8,18 @@ import pytest
 from leader_follower import _vision
 from leader_follower._core import waffle
 from leader_follower.marker_layout import course_layout
+from leader_follower.transforms import planar_matrix
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FIXTURES = os.path.join(ROOT, 'test', 'fixtures', 'vision')
-
-
-def planar(x, y, yaw):
-    pose = np.eye(4)
-    c, s = math.cos(yaw), math.sin(yaw)
-    pose[:2, :2] = [[c, -s], [s, c]]
-    pose[0, 3], pose[1, 3] = x, y
-    return pose
 
 
 def leader_view(gap, border=0.03):
     """Follower at (-2, 0) facing +x; the leader gap m ahead facing back, front plate on."""
     front = course_layout().front
     camera_x, camera_y, _ = waffle.camera_in_base
-    follower = planar(-2.0, 0.0, 0.0)
-    leader = planar(-2.0 + camera_x + gap - front.x, camera_y, math.pi)
+    follower = planar_matrix(-2.0, 0.0, 0.0)
+    leader = planar_matrix(-2.0 + camera_x + gap - front.x, camera_y, math.pi)
     offset = _vision.upright_plate_offset(front.x, front.y, front.z, front.yaw)
     plates = [_vision.MarkerPlate('leader', offset, border=border)]
     camera_in_map = follower @ _vision.waffle_camera_mount()
