@@ -2,17 +2,26 @@
 instead of dying alone in its thread and leaving the node up and frozen."""
 import threading
 
+import pytest
 import rospy
 
 from leader_follower.nodes import common
 
 
-def test_an_exception_in_a_callback_shuts_the_node_down_with_its_traceback(monkeypatch):
+@pytest.fixture
+def stopping(monkeypatch):
+    """rospy's fatal log and shutdown recorded (the lines logged, the shutdown reasons), and
+    no failure recorded yet."""
     logged, shutdowns = [], []
     monkeypatch.setattr(rospy, 'logfatal', lambda text, *args: logged.append(text % args))
     monkeypatch.setattr(rospy, 'signal_shutdown', shutdowns.append)
     monkeypatch.setattr(rospy, 'is_shutdown', lambda: bool(shutdowns))
     monkeypatch.setattr(common, '_failures', [])
+    return logged, shutdowns
+
+
+def test_an_exception_in_a_callback_shuts_the_node_down_with_its_traceback(stopping):
+    logged, shutdowns = stopping
 
     def tick(event):
         raise KeyError('no such room')
@@ -43,12 +52,8 @@ def test_the_node_exits_with_status_1_after_a_failed_callback(monkeypatch):
     assert common.run('follower', Node) == 0
 
 
-def test_a_node_whose_timer_thread_ended_stops_with_status_1(monkeypatch):
-    logged, shutdowns = [], []
-    monkeypatch.setattr(rospy, 'logfatal', lambda text, *args: logged.append(text % args))
-    monkeypatch.setattr(rospy, 'signal_shutdown', shutdowns.append)
-    monkeypatch.setattr(rospy, 'is_shutdown', lambda: bool(shutdowns))
-    monkeypatch.setattr(common, '_failures', [])
+def test_a_node_whose_timer_thread_ended_stops_with_status_1(stopping):
+    logged, shutdowns = stopping
     timer = threading.Thread(target=lambda: None)
     timer.start()
     timer.join()
