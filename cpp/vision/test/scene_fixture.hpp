@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "../../core/test/walled_map.hpp"
 #include "leader_follower/core/occupancy_map.hpp"
 #include "leader_follower/vision/camera_model.hpp"
 #include "leader_follower/vision/detector.hpp"
@@ -17,18 +18,7 @@ namespace test {
 // A 12 m x 12 m room (5 cm cells) with walls one cell thick along its edges, origin at its
 // lower-left corner; extra wall cells can be added with addWall.
 inline OccupancyMap roomMap() {
-  OccupancyMap map;
-  map.width = map.height = 240;
-  map.resolution = 0.05;
-  map.origin_x = map.origin_y = -6.0;
-  map.data.assign(static_cast<size_t>(map.width) * map.height, OccupancyMap::kFree);
-  for (int i = 0; i < map.width; ++i) {
-    map.data[i] = map.data[static_cast<size_t>(map.height - 1) * map.width + i] =
-        OccupancyMap::kOccupied;
-    map.data[static_cast<size_t>(i) * map.width] =
-        map.data[static_cast<size_t>(i) * map.width + map.width - 1] = OccupancyMap::kOccupied;
-  }
-  return map;
+  return leader_follower::test::walledMap(240, 240, 0.05, -6.0, -6.0);
 }
 
 // Marks the cells of the segment from (x0, y0) to (x1, y1) (m) as walls.
