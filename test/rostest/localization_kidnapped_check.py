@@ -2,7 +2,6 @@
 """rostest: amcl tracks the leader, loses it to a teleport, and finds it again after
 global_localization while the robot turns in place."""
 import math
-import time
 import unittest
 
 import rospy
@@ -14,18 +13,12 @@ from std_srvs.srv import Empty
 
 from leader_follower.srv import SetRobotPose
 
+from wall_wait import wait_for
+
 KITCHEN = (-1.7, -2.2, 0.5)
 LIVINGROOM = (6.5, -2.5, 2.0)
 POSITION_TOLERANCE = 0.15  # m
 YAW_TOLERANCE = math.radians(5.0)
-
-
-def wait_for(condition, what, limit=60.0):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.02)
 
 
 def yaw_of(q):

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Checks spawn_marker_on_robot, room_service, fiducial_broadcaster and teleop_key (in a
 pseudo-terminal) on a running world."""
+import functools
 import math
 import os
 import pty
 import subprocess
-import time
 import unittest
 
 import numpy as np
@@ -20,17 +20,12 @@ from leader_follower.srv import RecordRoom
 from leader_follower.transforms import rotation_matrix
 from leader_follower.waypoints import load_waypoints
 
+import wall_wait
+
 WAIT = 30.0  # s, wall
 
 
-def wait_for(condition, what):
-    deadline = time.monotonic() + WAIT
-    while time.monotonic() < deadline and not rospy.is_shutdown():
-        value = condition()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError('timed out waiting for ' + what)
+wait_for = functools.partial(wall_wait.wait_for, limit=WAIT, period=0.05)
 
 
 class MissionTools(unittest.TestCase):

@@ -9,30 +9,13 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Twist
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import Odometry
 
-WALL_LIMIT = 60.0  # s of wall time any single condition may take
+from move_base_goal import goal_at
+from wall_wait import wait_for
+
 OCCUPIED = (4.725, 1.975)  # an occupied cell of the small house's map
-
-
-def wait_for(condition, what, limit=WALL_LIMIT):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.01)
-
-
-def goal_at(x, y, qz=0.0, qw=1.0):
-    goal = MoveBaseGoal()
-    goal.target_pose.header.frame_id = 'map'
-    goal.target_pose.header.stamp = rospy.Time.now()
-    goal.target_pose.pose.position.x = x
-    goal.target_pose.pose.position.y = y
-    goal.target_pose.pose.orientation.z = qz
-    goal.target_pose.pose.orientation.w = qw
-    return goal
 
 
 class Robot:

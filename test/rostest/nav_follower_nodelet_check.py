@@ -9,30 +9,13 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Twist
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import Odometry
 
-WALL_LIMIT = 60.0  # s of wall time any single condition may take
+from move_base_goal import goal_facing
+from wall_wait import wait_for
+
 NS = '/follower'
-
-
-def wait_for(condition, what, limit=WALL_LIMIT):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.005)
-
-
-def goal_at(x, y, yaw):
-    goal = MoveBaseGoal()
-    goal.target_pose.header.frame_id = 'map'
-    goal.target_pose.header.stamp = rospy.Time.now()
-    goal.target_pose.pose.position.x = x
-    goal.target_pose.pose.position.y = y
-    goal.target_pose.pose.orientation.z = math.sin(yaw / 2)
-    goal.target_pose.pose.orientation.w = math.cos(yaw / 2)
-    return goal
 
 
 class FollowerNodeletTest(unittest.TestCase):
@@ -61,7 +44,7 @@ class FollowerNodeletTest(unittest.TestCase):
         speeds, moving = [], False
         wait_for(lambda: self.client.get_state() is not None, 'the client')
         for k in range(38):
-            self.client.send_goal(goal_at(3.0 - min(1.5, 0.2 * 0.2 * k), 1.0, math.pi))
+            self.client.send_goal(goal_facing(3.0 - min(1.5, 0.2 * 0.2 * k), 1.0, math.pi))
             until = start + 0.2 * (k + 1)
             while rospy.get_time() < until:
                 moving = moving or self.speed() > 0.1

@@ -1,7 +1,6 @@
 #!/usr/bin/python3
 """rostest: the leader's move_base serves move_base's contract on the running simulator."""
 import math
-import time
 import unittest
 
 import actionlib
@@ -10,35 +9,18 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped, Twist
 from map_msgs.msg import OccupancyGridUpdate
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan
 from std_srvs.srv import Empty
 
 from leader_follower.msg import ContactEvent
 
-WALL_LIMIT = 60.0  # s of wall time any single condition may take
+from move_base_goal import goal_at
+from wall_wait import WALL_LIMIT, wait_for
+
 NS = '/leader'
 ENCLOSED = (6.275, 0.975)  # a free pocket of the small house that no path reaches
-
-
-def wait_for(condition, what, limit=WALL_LIMIT):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.01)
-
-
-def goal_at(x, y, qz=0.0, qw=1.0, frame='map'):
-    goal = MoveBaseGoal()
-    goal.target_pose.header.frame_id = frame
-    goal.target_pose.header.stamp = rospy.Time.now()
-    goal.target_pose.pose.position.x = x
-    goal.target_pose.pose.position.y = y
-    goal.target_pose.pose.orientation.z = qz
-    goal.target_pose.pose.orientation.w = qw
-    return goal
 
 
 class MoveBaseTest(unittest.TestCase):

@@ -5,7 +5,6 @@ the goal behind the other robot aborted after recovery, and velocity requests th
 collide scaled down or refused. Prints, per goal, the time to the goal against a straight
 drive at max_vel_x along the first plan."""
 import math
-import time
 import unittest
 
 import actionlib
@@ -14,27 +13,21 @@ import rostest
 import yaml
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Pose2D, Twist
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseAction
 from nav_msgs.msg import Odometry, Path
 
 from leader_follower._core import waffle
 from leader_follower.msg import ContactEvent
 from leader_follower.srv import SetRobotPose
 
+from move_base_goal import goal_facing
+from wall_wait import WALL_LIMIT, wait_for
+
 ROBOTS = ('leader', 'follower')
-WALL_LIMIT = 60.0   # s of wall time a condition may take
 GOAL_LIMIT = 150.0  # s of sim time a goal may take
 FRONT = waffle.front_x  # m, the footprint's front edge ahead of the centre
 STATES = {GoalStatus.SUCCEEDED: 'succeeded', GoalStatus.ABORTED: 'aborted',
           GoalStatus.PREEMPTED: 'preempted'}
-
-
-def wait_for(condition, what, limit=WALL_LIMIT):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.01)
 
 
 def path_length(path):
@@ -92,13 +85,7 @@ class NavStressTest(unittest.TestCase):
     def run_goal(self, case):
         robot = case['robot']
         x, y, yaw = case['goal']
-        goal = MoveBaseGoal()
-        goal.target_pose.header.frame_id = 'map'
-        goal.target_pose.header.stamp = rospy.Time.now()
-        goal.target_pose.pose.position.x = x
-        goal.target_pose.pose.position.y = y
-        goal.target_pose.pose.orientation.z = math.sin(yaw / 2.0)
-        goal.target_pose.pose.orientation.w = math.cos(yaw / 2.0)
+        goal = goal_facing(x, y, yaw)
         plans_before = len(self.plans[robot])
         start = rospy.get_time()
         self.clients[robot].send_goal(goal)

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """rostest: the simulator's topics, rates (sim time), tf tree and cmd_vel timeout, and a
 course-style robot (tf1 lookups, Twist on /follower/cmd_vel) that moves and is seen moving."""
+import functools
 import math
-import time
 import unittest
 
 import numpy as np
@@ -18,18 +18,15 @@ from sensor_msgs.msg import LaserScan
 from leader_follower._core import waffle
 from leader_follower.msg import WorldState
 
+import wall_wait
+
 ROBOTS = ('leader', 'follower')
 FRAMES = ('odom', 'base_footprint', 'base_link', 'base_scan', 'camera_rgb_frame',
           'camera_rgb_optical_frame')
 WALL_LIMIT = 30.0  # s of wall time any single condition may take
 
 
-def wait_for(condition, what, limit=WALL_LIMIT):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.01)
+wait_for = functools.partial(wall_wait.wait_for, limit=WALL_LIMIT)
 
 
 class StampCounter:

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest: every /world/* service, each with its failure answers."""
 import re
+import functools
 import time
 import unittest
 
@@ -13,13 +14,9 @@ from std_srvs.srv import Trigger
 from leader_follower.msg import ContactEvent, MarkerPlate, WorldState
 from leader_follower.srv import AttachObject, DetachObject, SetRobotPose, StepSimulation
 
+import wall_wait
 
-def wait_for(condition, what, limit=30.0):
-    deadline = time.monotonic() + limit
-    while not condition():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError('timed out waiting for ' + what)
-        time.sleep(0.01)
+wait_for = functools.partial(wall_wait.wait_for, limit=30.0)
 
 
 def plate(name='leader_marker_front', frame='leader_tf/base_footprint', **fields):
