@@ -109,6 +109,16 @@ function(lf_add_ros_edge component)
   install(TARGETS ${ARG_NODE} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
 
+# lf_add_gtest(<name> SOURCES ... LIBS ...): a gtest of the component whose CMakeLists.txt
+# calls it, run in its test/ folder, linked to LIBS and gtest_main, with LF_SOURCE_DIR (the
+# repository) defined. Only inside if(CATKIN_ENABLE_TESTING).
+function(lf_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  catkin_add_gtest(${name} ${ARG_SOURCES} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  target_link_libraries(${name} ${ARG_LIBS} gtest_main)
+  target_compile_definitions(${name} PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
 foreach(component ${LF_COMPONENTS})
   add_subdirectory(cpp/${component})
 endforeach()

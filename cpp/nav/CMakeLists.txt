@@ -20,23 +20,17 @@ lf_add_ros_edge(nav NODE move_base LIBS leader_follower_nav
 lf_add_python_module(_nav SOURCES python_module.cpp LIBS leader_follower_nav)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_nav test/test_costmap.cpp test/test_planner.cpp
-    test/test_controller.cpp test/test_navigator.cpp test/test_goal_check.cpp
-    test/test_motion_check.cpp test/test_grid_update.cpp test/test_costmap_clearing.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(test_nav leader_follower_nav gtest_main)
-  target_compile_definitions(test_nav PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  lf_add_gtest(test_nav LIBS leader_follower_nav
+    SOURCES test/test_costmap.cpp test/test_planner.cpp test/test_controller.cpp
+      test/test_navigator.cpp test/test_goal_check.cpp test/test_motion_check.cpp
+      test/test_grid_update.cpp test/test_costmap_clearing.cpp)
   # The parameter reader of the node, on parameter trees made in the test (no master).
-  catkin_add_gtest(test_nav_params test/test_nav_params.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  lf_add_gtest(test_nav_params SOURCES test/test_nav_params.cpp
+    LIBS leader_follower_nav_ros yaml-cpp)
   lf_add_ros_target(test_nav_params)
-  target_link_libraries(test_nav_params leader_follower_nav_ros yaml-cpp gtest_main)
-  target_compile_definitions(test_nav_params PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The controller on the world simulator, when the world component is part of the build.
   if(TARGET leader_follower_world)
-    catkin_add_gtest(test_nav_world test/test_nav_world.cpp
-      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
-    target_link_libraries(test_nav_world leader_follower_nav leader_follower_world gtest_main)
-    target_compile_definitions(test_nav_world PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    lf_add_gtest(test_nav_world SOURCES test/test_nav_world.cpp
+      LIBS leader_follower_nav leader_follower_world)
   endif()
 endif()

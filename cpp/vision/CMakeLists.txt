@@ -34,18 +34,11 @@ lf_add_python_module(_vision SOURCES python_module.cpp
   LIBS leader_follower_renderer leader_follower_detector)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_vision
-    test/test_appearance.cpp
-    test/test_fiducial_params.cpp
-    test/test_input_check.cpp
-    test/test_camera_effects.cpp
-    test/test_frame_schedule.cpp
-    test/test_round_trip.cpp
-    test/test_occlusion.cpp
-    test/test_real_images.cpp
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(test_vision leader_follower_renderer leader_follower_detector
-    leader_follower_aruco_compat opencv_calib3d opencv_imgcodecs yaml-cpp gtest_main)
+  lf_add_gtest(test_vision
+    SOURCES test/test_appearance.cpp test/test_fiducial_params.cpp test/test_input_check.cpp
+      test/test_camera_effects.cpp test/test_frame_schedule.cpp test/test_round_trip.cpp
+      test/test_occlusion.cpp test/test_real_images.cpp
+    LIBS leader_follower_renderer leader_follower_detector leader_follower_aruco_compat
+      opencv_calib3d opencv_imgcodecs yaml-cpp)
   target_include_directories(test_vision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_vision PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -33,8 +33,7 @@ install(TARGETS map_server build_map map_builder
 lf_add_python_module(_world SOURCES python_module.cpp LIBS leader_follower_world)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_world test/test_world_config.cpp test/test_world_motion.cpp
-    test/test_world_sensors.cpp test/test_map_builder.cpp test/test_lockstep.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  target_link_libraries(test_world leader_follower_world gtest_main)
-  target_compile_definitions(test_world PRIVATE LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  lf_add_gtest(test_world LIBS leader_follower_world
+    SOURCES test/test_world_config.cpp test/test_world_motion.cpp test/test_world_sensors.cpp
+      test/test_map_builder.cpp test/test_lockstep.cpp)
 endif()
