@@ -19,6 +19,8 @@ from leader_follower._core import waffle
 from leader_follower.goal_geometry import pose2d_from_transform
 from leader_follower.transforms import normalize_angle
 
+from move_base_goal import goal_pose2d
+
 TOLERANCE_XY, TOLERANCE_YAW, BLOCK_DISTANCE = 0.08, 0.08, 0.45
 BLOCKED_ABORT = 10.0  # s (sim) blocked before the goal is aborted, as move_base's recovery
 
@@ -41,10 +43,7 @@ class StandinMoveBase:
         rospy.Timer(rospy.Duration(1.0 / rospy.get_param('~rate', 20.0)), self.control)
 
     def on_goal(self):
-        pose = self.server.accept_new_goal().target_pose.pose
-        o = pose.orientation
-        self.goal = pose2d_from_transform((pose.position.x, pose.position.y, 0),
-                                          (o.x, o.y, o.z, o.w))
+        self.goal = goal_pose2d(self.server.accept_new_goal())
 
     def on_preempt(self):
         self.goal = None

@@ -22,11 +22,12 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 
 from leader_follower._core import waffle
-from leader_follower.goal_geometry import pose2d_from_transform
 from leader_follower.msg import FiducialTransform, FiducialTransformArray, WorldState
 from leader_follower.srv import AttachObject, AttachObjectResponse
 from leader_follower.transforms import (compose, inverse, normalize_angle, quaternion_from_euler,
                                         quaternion_from_yaw, rotation_matrix)
+
+from move_base_goal import goal_pose2d
 
 # base_footprint -> camera_rgb_optical_frame of the Waffle (the robot model)
 CAMERA = compose((waffle.camera_in_base, (0, 0, 0, 1)),
@@ -55,10 +56,7 @@ class Robot:
         self.cmd, self.cmd_time = (twist.linear.x, twist.angular.z), self.clock()
 
     def on_goal(self):
-        pose = self.server.accept_new_goal().target_pose.pose
-        o = pose.orientation
-        self.goal = pose2d_from_transform((pose.position.x, pose.position.y, 0),
-                                          (o.x, o.y, o.z, o.w))
+        self.goal = goal_pose2d(self.server.accept_new_goal())
         if max(abs(self.goal.x), abs(self.goal.y)) > FLOOR_HALF_SIZE:
             self.goal = None
             self.server.set_aborted(text='goal outside the %.0f m floor' % (2 * FLOOR_HALF_SIZE))

@@ -1,8 +1,10 @@
-"""move_base goals for the navigation checks."""
+"""move_base goals: made by the navigation checks, read by the move_base stand-ins."""
 import math
 
 import rospy
 from move_base_msgs.msg import MoveBaseGoal
+
+from leader_follower.goal_geometry import pose2d_from_transform
 
 
 def goal_at(x, y, qz=0.0, qw=1.0, frame='map'):
@@ -20,3 +22,10 @@ def goal_at(x, y, qz=0.0, qw=1.0, frame='map'):
 def goal_facing(x, y, yaw):
     """A goal at (x, y) in the map, facing `yaw`."""
     return goal_at(x, y, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+def goal_pose2d(goal):
+    """The Pose2D of a goal's target pose, in the goal's frame."""
+    pose = goal.target_pose.pose
+    o = pose.orientation
+    return pose2d_from_transform((pose.position.x, pose.position.y, 0), (o.x, o.y, o.z, o.w))
