@@ -19,8 +19,9 @@ import sys
 import tempfile
 import time
 
-from leader_follower.machine_info import cpu_model
+from leader_follower.machine_info import commit, cpu_model
 
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TICKS = os.sysconf('SC_CLK_TCK')
 REPORT = re.compile(r'physics ([\d.]+), sensor data ([\d.]+) .*waiting ([\d.]+) in (\d+) '
                     r'waits; (\d+) timeouts')
@@ -98,10 +99,8 @@ def main():
     with open(log_path) as stream:
         report = REPORT.search(stream.read())
     sim = metrics['sim_time']['duration']
-    commit = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], capture_output=True,
-                            text=True, cwd=os.path.dirname(os.path.abspath(__file__))).stdout
     print(f'profile_mission: {cpu_model()}, {os.cpu_count()} cores, load '
-          + ', '.join(f'{v:.2f}' for v in os.getloadavg()) + f', commit {commit.strip()}')
+          + ', '.join(f'{v:.2f}' for v in os.getloadavg()) + f', commit {commit(REPO)}')
     print('command: ' + shlex.join([sys.executable] + sys.argv))
     print(f"mission: {metrics['outcome']}, {sim:.1f} s of sim time in {wall:.1f} s of wall time "
           f"(launch included); evaluator's real-time factor {metrics['real_time_factor']:.2f}")
