@@ -19,7 +19,6 @@ import math
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import time
 
@@ -28,17 +27,10 @@ import yaml
 
 from leader_follower import _vision
 from leader_follower.marker_layout import course_layout
-from leader_follower.machine_info import cpu_model
+from leader_follower.machine_info import commit, cpu_model
+from leader_follower.transforms import planar_matrix
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def planar(x, y, yaw):
-    pose = np.eye(4)
-    c, s = math.cos(yaw), math.sin(yaw)
-    pose[:2, :2] = [[c, -s], [s, c]]
-    pose[0, 3], pose[1, 3] = x, y
-    return pose
 
 
 def scenes(count, start, gap):
@@ -50,8 +42,9 @@ def scenes(count, start, gap):
         a = 0.6 * math.sin(2 * math.pi * i / count)
         turn = 0.6 * 2 * math.pi / count * math.cos(2 * math.pi * i / count) * 30.0
         fx, fy = start[0] + 0.3 * math.sin(2 * math.pi * i / count), start[1]
-        follower = planar(fx, fy, a)
-        leader = planar(fx + gap * math.cos(a), fy + gap * math.sin(a), a + 0.2 * math.sin(i))
+        follower = planar_matrix(fx, fy, a)
+        leader = planar_matrix(fx + gap * math.cos(a), fy + gap * math.sin(a),
+                               a + 0.2 * math.sin(i))
         camera_in_map = follower @ mount
         motion = _vision.camera_motion(camera_in_map, follower[:3, 3],
                                        np.array([0.2 * math.cos(a), 0.2 * math.sin(a), 0.0]),
@@ -68,14 +61,6 @@ def r200(renderer, camera):
             'brightness', 'auto_exposure', 'exposure_target', 'exposure_speed',
             'exposure_min_gain', 'exposure_max_gain']
     renderer.set_effects(offset=c['brightness_offset'], **{k: c[k] for k in keys})
-
-
-def commit():
-    try:
-        return subprocess.run(['git', '-C', ROOT, 'rev-parse', '--short', 'HEAD'],
-                              capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return 'unknown'
 
 
 def percentile(values, q):
@@ -175,7 +160,7 @@ def main():
     print('command: /usr/bin/python3 ' + ' '.join(sys.argv))
     print('machine: %s, %s, %d cores online (pinned to one), load average %.1f, Python %s; '
           'commit %s' % (platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
-                         platform.python_version(), commit()))
+                         platform.python_version(), commit(ROOT)))
     for size, effects in (((640, 480), False), ((1280, 960), False), ((640, 480), True)):
         if effects:
             renderer = _vision.Renderer.from_world_file(args.world)
