@@ -1,5 +1,5 @@
 lf_add_core_library(leader_follower_core
-  SOURCES atomic_file.cpp drop_window.cpp occupancy_map.cpp
+  SOURCES atomic_file.cpp drop_window.cpp occupancy_map.cpp strict_yaml.cpp
   LIBS PUBLIC yaml-cpp opencv_core opencv_imgcodecs)
 
 lf_add_python_module(_core SOURCES python_module.cpp LIBS leader_follower_core)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "leader_follower/core/config_error.hpp"
+#include "leader_follower/core/strict_yaml.hpp"
 
 namespace leader_follower {
 namespace vision {
@@ -15,29 +16,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string text(const YAML::Node& node) {
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
-}
-
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file) : yaml_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& key, const YAML::Node& node,
                          const std::string& why) const {
-    throw ConfigError(file_, key, node ? text(node) : "", why);
+    yaml_.fail(key, node, why);
   }
 
   void onlyKeys(const YAML::Node& node, const std::string& key,
                 const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(key, node, "must be a mapping");
-    for (const auto& item : node) {
-      const std::string name = item.first.as<std::string>();
-      if (!allowed.count(name)) fail(key + "." + name, item.second, "unknown key");
-    }
+    yaml_.expectMap(node, key, allowed);
   }
 
   double number(const YAML::Node& node, const std::string& key, double low, double high) const {
@@ -82,7 +72,7 @@ class Reader {
   }
 
  private:
-  std::string file_;
+  StrictYaml yaml_;
 };
 
 WallRegion parseRegion(const Reader& r, const YAML::Node& node, const std::string& key) {

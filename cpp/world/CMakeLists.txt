@@ -8,7 +8,6 @@ lf_add_core_library(leader_follower_world SOURCES
   map_comparison.cpp
   plates.cpp
   static_geometry.cpp
-  strict_yaml.cpp
   world.cpp
   world_build.cpp
   world_config.cpp

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "leader_follower/core/config_error.hpp"
+#include "leader_follower/core/strict_yaml.hpp"
 #include "leader_follower/world/map_builder.hpp"
 #include "leader_follower/world/map_comparison.hpp"
-#include "strict_yaml.hpp"
 
 namespace lf = leader_follower;
 namespace lfw = leader_follower::world;
@@ -30,7 +30,7 @@ std::vector<lf::Pose2D> readRoute(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw lf::ConfigError(path, "(file)", "", std::string("cannot be read as YAML: ") + e.what());
   }
-  const lfw::StrictYaml y(path);
+  const lf::StrictYaml y(path);
   y.expectMap(root, "", {"route"});
   const YAML::Node route = root["route"];
   if (!route || !route.IsSequence() || route.size() < 2)

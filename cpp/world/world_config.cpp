@@ -8,8 +8,8 @@
 #include <set>
 
 #include "leader_follower/core/config_error.hpp"
+#include "leader_follower/core/strict_yaml.hpp"
 #include "leader_follower/world/waffle.hpp"
-#include "strict_yaml.hpp"
 
 namespace leader_follower {
 namespace world {

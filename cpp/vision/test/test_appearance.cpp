@@ -41,12 +41,32 @@ void expectError(const std::string& file, const std::string& pattern) {
 
 TEST(Appearance, ErrorsNameFileKeyAndValue) {
   expectError("bad_appearance_key.yaml",
-              "bad_appearance_key.yaml: appearance.wall_hieght = '1.0': unknown key");
+              "bad_appearance_key.yaml: appearance.wall_hieght: unknown key");
   expectError("bad_appearance_colour.yaml",
               "bad_appearance_colour.yaml: appearance.floor_colour\\[1\\] = '300': must be");
   expectError("bad_appearance_region.yaml",
               "appearance.regions\\[0\\].max = '\\[1, 1\\]': must be greater than min");
   expectError("missing.yaml", "missing.yaml: .*cannot read");
+}
+
+// Nine aliases of the level below, ten levels deep: 9^10 values if the message expanded them.
+TEST(Appearance, AliasBombValueIsShownCutShort) {
+  std::string text = "appearance:\n  wall_colour:\n    - &l0 [x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level < 10; ++level) {
+    text += "    - &l" + std::to_string(level) + " [";
+    for (int i = 0; i < 9; ++i) text += (i ? ", *l" : "*l") + std::to_string(level - 1);
+    text += "]\n";
+  }
+  try {
+    parseAppearance(YAML::Load(text)["appearance"], "bomb.yaml");
+    FAIL() << "no error for the alias bomb";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(std::regex_search(
+        what, std::regex("bomb.yaml: appearance.wall_colour = '.*\\.\\.\\..*': must be")))
+        << what;
+    EXPECT_LT(what.size(), 300u) << what;
+  }
 }
 
 TEST(Scene, ParentFramesOfRobots) {

@@ -6,7 +6,6 @@
 #include <string>
 
 namespace leader_follower {
-namespace world {
 
 // Reads values out of one YAML file strictly: every error is a ConfigError naming the file,
 // the key path (e.g. robots[1].pose.x) and the offending value.
@@ -52,5 +51,4 @@ class StrictYaml {
   std::string file_;
 };
 
-}  // namespace world
 }  // namespace leader_follower

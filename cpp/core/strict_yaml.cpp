@@ -1,4 +1,4 @@
-#include "strict_yaml.hpp"
+#include "leader_follower/core/strict_yaml.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -6,7 +6,6 @@
 #include "leader_follower/core/config_error.hpp"
 
 namespace leader_follower {
-namespace world {
 
 namespace {
 
@@ -146,5 +145,4 @@ void StrictYaml::atMost(const YAML::Node& parent, const std::string& path, const
   }
 }
 
-}  // namespace world
 }  // namespace leader_follower
