@@ -43,6 +43,24 @@ void transform1d(std::vector<double>* f, std::vector<int>* v, std::vector<double
   f->swap(*out);
 }
 
+bool occupied(const OccupancyMap& map, int cx, int cy) {
+  return map.data[static_cast<size_t>(cy) * map.width + cx] > 50;
+}
+
+// An occupied cell next to (8-neighbourhood) a cell that is not occupied: where a beam can
+// end. Cells off the grid count as occupied, so a solid region's edge at the map's border is
+// no surface.
+bool isSurface(const OccupancyMap& map, int cx, int cy) {
+  if (!occupied(map, cx, cy)) return false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = cx + dx, ny = cy + dy;
+      if (nx >= 0 && ny >= 0 && nx < map.width && ny < map.height && !occupied(map, nx, ny))
+        return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
@@ -53,8 +71,9 @@ DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
   const double cap = max_distance / map.resolution + 1.0;
   const double far = 4.0 * (1.0 * width_ * width_ + 1.0 * height_ * height_ + cap * cap) + 1.0;
   std::vector<double> grid(static_cast<size_t>(width_) * height_, far);
-  for (size_t i = 0; i < grid.size(); ++i)
-    if (map.data[i] > 50) grid[i] = 0.0;
+  for (int cy = 0; cy < height_; ++cy)
+    for (int cx = 0; cx < width_; ++cx)
+      if (isSurface(map, cx, cy)) grid[static_cast<size_t>(cy) * width_ + cx] = 0.0;
   const int longest = std::max(width_, height_);
   std::vector<double> line, out;
   std::vector<double> z(longest + 1);

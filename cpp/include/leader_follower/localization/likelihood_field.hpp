@@ -7,8 +7,12 @@
 namespace leader_follower {
 namespace localization {
 
-// Distance from every cell of a map to the nearest occupied cell, capped at max_distance
-// (Probabilistic Robotics, table 6.3: the likelihood field's precomputed distances).
+// Distance from every cell of a map to the nearest obstacle surface, capped at max_distance
+// (Probabilistic Robotics, table 6.3: the likelihood field's precomputed distances). A surface
+// is an occupied cell beside one that is not occupied: for walls a few cells thick that is
+// every occupied cell, as amcl has it; inside a solid block the distance grows again, so that
+// a beam end point deep inside one is no hit (a map whose blocks are filled would otherwise
+// let the estimate slide towards every wall, its beams' ends sinking into it unpenalised).
 class DistanceField {
  public:
   DistanceField(const OccupancyMap& map, double max_distance);
