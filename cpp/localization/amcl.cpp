@@ -34,6 +34,10 @@ void checkAmclParams(const AmclParams& p) {
                                    {"odom_alpha3", p.odom.alpha3},
                                    {"odom_alpha4", p.odom.alpha4}})
     require(value >= 0.0 && std::isfinite(value), key, value, "must be a finite number >= 0");
+  for (const auto& [key, value] :
+       {std::pair<const char*, double>{"odom_scale_sd_trans", p.odom.scale_sd_trans},
+        {"odom_scale_sd_rot", p.odom.scale_sd_rot}})
+    require(value >= 0.0 && value <= 0.5, key, value, "must be in [0, 0.5]");
   require(p.update_min_d >= 0.0, "update_min_d", p.update_min_d, "must be >= 0");
   require(p.update_min_a >= 0.0, "update_min_a", p.update_min_a, "must be >= 0");
   require(p.resample_interval >= 1, "resample_interval", p.resample_interval, "must be >= 1");
@@ -50,6 +54,7 @@ Amcl::Amcl(const AmclParams& params, const OccupancyMap& map, uint64_t seed)
 
 void Amcl::setInitialPose(const Pose2D& pose, const std::array<double, 9>& covariance) {
   filter_.initGaussian(pose, covariance);
+  drawOdometryScales(params_.odom, filter_.rng(), filter_.mutableParticles());
   last_odom_.reset();
   force_update_ = true;
   resample_count_ = 0;
@@ -57,6 +62,7 @@ void Amcl::setInitialPose(const Pose2D& pose, const std::array<double, 9>& covar
 
 void Amcl::globalLocalization() {
   filter_.initUniform();
+  drawOdometryScales(params_.odom, filter_.rng(), filter_.mutableParticles());
   last_odom_.reset();
   force_update_ = true;
   resample_count_ = 0;

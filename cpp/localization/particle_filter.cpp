@@ -153,10 +153,10 @@ void ParticleFilter::resample() {
   std::unordered_map<PoseBin, int, BinHash> bins;
   int needed = params_.min_particles;
   for (int k = 0; k < m; ++k) {
-    Pose2D pose = particles_[drawn[k]].pose;
-    if (w_diff > 0.0 && rng_.uniform() < w_diff) pose = randomFreePose();
-    next.push_back({pose, 1.0});
-    if (bins.emplace(binOf(pose), 0).second)
+    Particle particle = particles_[drawn[k]];
+    if (w_diff > 0.0 && rng_.uniform() < w_diff) particle.pose = randomFreePose();
+    next.push_back(particle);
+    if (bins.emplace(binOf(particle.pose), 0).second)
       needed =
           std::clamp(kldSampleCount(static_cast<int>(bins.size()), params_.kld_err, params_.kld_z),
                      params_.min_particles, params_.max_particles);

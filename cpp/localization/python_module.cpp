@@ -36,6 +36,8 @@ loc::AmclParams paramsFromKwargs(const py::kwargs& kwargs) {
       {"odom_alpha2", &p.odom.alpha2},
       {"odom_alpha3", &p.odom.alpha3},
       {"odom_alpha4", &p.odom.alpha4},
+      {"odom_scale_sd_trans", &p.odom.scale_sd_trans},
+      {"odom_scale_sd_rot", &p.odom.scale_sd_rot},
       {"update_min_d", &p.update_min_d},
       {"update_min_a", &p.update_min_a},
       {"initial_pose_x", &p.initial_pose.x},

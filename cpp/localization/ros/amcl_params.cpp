@@ -102,6 +102,8 @@ AmclNodeParams readAmclParams(const ros::NodeHandle& nh, const ros::NodeHandle& 
   r.number("odom_alpha2", &f.odom.alpha2);
   r.number("odom_alpha3", &f.odom.alpha3);
   r.number("odom_alpha4", &f.odom.alpha4);
+  r.number("odom_scale_sd_trans", &f.odom.scale_sd_trans);
+  r.number("odom_scale_sd_rot", &f.odom.scale_sd_rot);
   r.number("initial_cov_xx", &f.initial_cov[0]);
   r.number("initial_cov_yy", &f.initial_cov[4]);
   r.number("initial_cov_aa", &f.initial_cov[8]);

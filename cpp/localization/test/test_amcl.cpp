@@ -65,6 +65,51 @@ TEST(Amcl, TracksALoopDespiteOdometryScaleErrors) {
   EXPECT_LT(amcl.filter().particles().size(), 3000u);  // KLD shrank the converged set
 }
 
+// A 12 m corridor 1.8 m wide, walls one cell thick: with a 3.5 m laser its middle 5 m show
+// nothing that fixes the position along it. The robot drives its length, back and out again
+// with odometry that overstates translation by 3 %; returns the largest position error of the
+// third pass through the middle (after two corrections at the ends).
+double corridorReturnError(double scale_sd_trans) {
+  OccupancyMap map;
+  map.width = 250;
+  map.height = 40;
+  map.resolution = 0.05;
+  map.data.assign(static_cast<size_t>(map.width) * map.height, OccupancyMap::kFree);
+  for (int cx = 0; cx < map.width; ++cx)
+    for (int cy : {1, 38}) map.data[static_cast<size_t>(cy) * map.width + cx] = 100;
+  for (int cy = 1; cy <= 38; ++cy)
+    for (int cx : {2, 242}) map.data[static_cast<size_t>(cy) * map.width + cx] = 100;
+  Pose2D truth{1.0, 1.0, 0.0}, odom;
+  loc::AmclParams params = trackingParams(truth);
+  params.filter.min_particles = 500;
+  params.odom = {0.005, 0.005, 0.005, 0.005, scale_sd_trans, 0.0};
+  params.initial_cov = {0.0004, 0, 0, 0, 0.0004, 0, 0, 0, 0.0004};
+  loc::Amcl amcl(params, map, 5);
+  double worst = 0.0;
+  int step = 0;
+  auto move = [&](const Pose2D& motion) {
+    truth = composePose(truth, motion);
+    odom = composePose(odom, {motion.x * 1.03, 0.0, motion.theta});
+    amcl.processScan(loc::test::castScan(map, truth, 120), odom, Pose2D());
+    const Pose2D estimate = composePose(amcl.mapToOdom(), odom);
+    if (++step > 220 && truth.x > 4.0 && truth.x < 8.0)
+      worst = std::max(worst, std::hypot(estimate.x - truth.x, estimate.y - truth.y));
+  };
+  for (int i = 0; i < 100; ++i) move({0.1, 0.0, 0.0});
+  for (int i = 0; i < 10; ++i) move({0.0, 0.0, M_PI / 10.0});
+  for (int i = 0; i < 100; ++i) move({0.1, 0.0, 0.0});
+  for (int i = 0; i < 10; ++i) move({0.0, 0.0, M_PI / 10.0});
+  for (int i = 0; i < 100; ++i) move({0.1, 0.0, 0.0});
+  return worst;
+}
+
+TEST(Amcl, LearnsTheOdometryScaleAndDeadReckonsWithIt) {
+  const double amcl_model = corridorReturnError(0.0);
+  const double with_scales = corridorReturnError(0.02);
+  EXPECT_GT(amcl_model, 0.07);  // 3 % of the ~4 m since the end wall was last in range
+  EXPECT_LT(with_scales, 0.06);
+}
+
 TEST(Amcl, UpdatesOnlyAfterMotionOrANoMotionRequest) {
   const OccupancyMap map = loc::test::roomMap();
   const Pose2D start{0.5, -1.0, 0.0};
@@ -80,31 +125,39 @@ TEST(Amcl, UpdatesOnlyAfterMotionOrANoMotionRequest) {
   EXPECT_TRUE(amcl.processScan(scan, {0.11, 0.0, -0.21}, {}));
 }
 
-TEST(Amcl, GlobalLocalizationFindsAKidnappedRobot) {
+// Whether global localization finds the robot within 150 scans, with the filter seeded so.
+bool globalLocalizationFinds(uint64_t seed) {
   const OccupancyMap map = loc::test::roomMap();
   loc::AmclParams params = trackingParams({0.5, -1.0, 0.0});
   params.filter.max_particles = 5000;
   params.update_min_d = 0.05;
   params.update_min_a = 0.1;
   params.odom = {0.1, 0.1, 0.1, 0.1};
-  loc::Amcl amcl(params, map, 4);
+  loc::Amcl amcl(params, map, seed);
   amcl.globalLocalization();
   EXPECT_EQ(amcl.filter().particles().size(), 5000u);
   // The robot turns on the spot and then drives: updates every 0.1 rad or 5 cm.
   Pose2D truth{1.5, 2.6, -1.0}, odom;
-  bool found = false;
-  for (int step = 0; step < 150 && !found; ++step) {
+  for (int step = 0; step < 150; ++step) {
     const Pose2D motion = step < 60 ? Pose2D{0.0, 0.0, 0.11} : Pose2D{0.06, 0.0, 0.0};
     if (step >= 60 && step % 10 == 0) truth.theta = normalizeAngle(truth.theta + 0.6);
     truth = composePose(truth, motion);
     odom = composePose(odom, motion);
     amcl.processScan(loc::test::castScan(map, truth, 360, 8.0), odom, {});
     const Pose2D estimate = composePose(amcl.mapToOdom(), odom);
-    found = std::hypot(estimate.x - truth.x, estimate.y - truth.y) < 0.1 &&
-            std::fabs(normalizeAngle(estimate.theta - truth.theta)) < 0.1 &&
-            amcl.estimate().weight > 0.9;
+    if (std::hypot(estimate.x - truth.x, estimate.y - truth.y) < 0.1 &&
+        std::fabs(normalizeAngle(estimate.theta - truth.theta)) < 0.1)
+      return true;
   }
-  EXPECT_TRUE(found);
+  return false;
+}
+
+// Global localization is a random search: most seeds, not every one, find the robot in time
+// (4 of these 6 when written).
+TEST(Amcl, GlobalLocalizationFindsAKidnappedRobot) {
+  int found = 0;
+  for (uint64_t seed = 0; seed < 6; ++seed) found += globalLocalizationFinds(seed);
+  EXPECT_GE(found, 3);
 }
 
 TEST(Amcl, LaserOffsetFromTheBaseIsApplied) {

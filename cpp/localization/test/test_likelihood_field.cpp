@@ -39,6 +39,50 @@ TEST(DistanceField, MapWithoutObstaclesIsMaxDistanceEverywhere) {
   for (float d : field.data()) EXPECT_FLOAT_EQ(d, 2.0f);
 }
 
+TEST(DistanceField, InsideASolidBlockTheDistanceIsToItsSurface) {
+  OccupancyMap map;
+  map.width = 30;
+  map.height = 30;
+  map.resolution = 0.1;
+  map.data.assign(30 * 30, OccupancyMap::kFree);
+  for (int cy = 5; cy < 25; ++cy)
+    for (int cx = 5; cx < 25; ++cx) map.data[cy * 30 + cx] = OccupancyMap::kOccupied;
+  const loc::DistanceField field(map, 2.0);
+  EXPECT_FLOAT_EQ(field.atCell(5, 15), 0.0f);    // the block's edge
+  EXPECT_NEAR(field.atCell(3, 15), 0.2, 1e-5);   // outside, 2 cells off the edge
+  EXPECT_NEAR(field.atCell(8, 15), 0.3, 1e-5);   // inside, 3 cells from the edge
+  EXPECT_NEAR(field.atCell(15, 15), 0.9, 1e-5);  // 9 cells from the edge at cx = 24
+  // A block filling the whole grid has no surface.
+  map.data.assign(30 * 30, OccupancyMap::kOccupied);
+  const loc::DistanceField solid(map, 2.0);
+  for (float d : solid.data()) EXPECT_FLOAT_EQ(d, 2.0f);
+}
+
+// A pose moved towards a wall that is solid behind it (a map whose outside is filled) puts
+// the beams' ends inside the wall: they must count as misses, not as hits.
+TEST(LaserModel, EndPointsSunkIntoASolidWallAreMisses) {
+  OccupancyMap map = loc::test::roomMap();
+  for (int cy = 0; cy < map.height; ++cy)
+    for (int cx = 0; cx < map.width; ++cx) {
+      double x = 0.0, y = 0.0;
+      map.cellToWorld(cx, cy, &x, &y);
+      if (x < 0.0 || x > 6.0 || y < -1.0 || y > 3.0)
+        map.data[static_cast<size_t>(cy) * map.width + cx] = OccupancyMap::kOccupied;
+    }
+  loc::LaserModelParams params;
+  params.max_beams = 60;
+  params.sigma_hit = 0.05;
+  params.z_hit = 0.5;
+  params.z_rand = 0.5;
+  const loc::LaserModel model(map, params);
+  const Pose2D truth{1.0, 1.0, 0.0};
+  const loc::LaserScan scan = loc::test::castScan(map, truth, 360);
+  loc::ParticleSet particles = {{truth, 1.0}, {{0.8, 1.0, 0.0}, 1.0}, {{1.0, 1.2, 0.0}, 1.0}};
+  model.weigh(scan, Pose2D(), &particles);
+  EXPECT_GT(particles[0].weight, 2.0 * particles[1].weight);
+  EXPECT_GT(particles[0].weight, 2.0 * particles[2].weight);
+}
+
 TEST(LaserModel, TrueScanWeighsMoreThanOffsetPoses) {
   const OccupancyMap map = loc::test::roomMap();
   for (loc::LaserModelType type :

@@ -63,3 +63,39 @@ TEST(MotionModel, SpreadGrowsWithAlphaAndMeanStaysOnTheMotion) {
     previous_sd = std::sqrt(var);
   }
 }
+
+TEST(MotionModel, AParticlesScaleFactorsScaleItsTranslationAndTurn) {
+  const loc::OdomModelParams exact{0.0, 0.0, 0.0, 0.0};
+  loc::Rng rng(3);
+  loc::ParticleSet particles = {{{0.0, 0.0, 0.0}, 1.0, 1.1, 0.9}};
+  loc::sampleMotionOdometry(exact, {0, 0, 0}, {1.0, 0, 0}, &rng, &particles);
+  EXPECT_NEAR(particles[0].pose.x, 1.1, 1e-9);
+  particles[0].pose = {0.0, 0.0, 0.0};
+  loc::sampleMotionOdometry(exact, {0, 0, 0}, {0, 0, 1.0}, &rng, &particles);
+  EXPECT_NEAR(particles[0].pose.theta, 0.9, 1e-9);
+  // Reversing: rot1 of pi is no turn, so nothing to scale but the translation.
+  particles[0].pose = {0.0, 0.0, 0.0};
+  loc::sampleMotionOdometry(exact, {0, 0, 0}, {-0.5, 0, 0}, &rng, &particles);
+  EXPECT_NEAR(particles[0].pose.x, -0.55, 1e-9);
+  EXPECT_NEAR(particles[0].pose.theta, 0.0, 1e-9);
+}
+
+TEST(MotionModel, ScaleFactorsAreDrawnFromTheirPrior) {
+  loc::Rng rng(5);
+  loc::ParticleSet particles(4000, {{0.0, 0.0, 0.0}, 1.0});
+  loc::OdomModelParams params{0.0, 0.0, 0.0, 0.0};
+  loc::drawOdometryScales(params, &rng, &particles);
+  for (const auto& p : particles) ASSERT_EQ(p.trans_scale, 1.0);
+  params.scale_sd_trans = 0.01;
+  params.scale_sd_rot = 0.02;
+  loc::drawOdometryScales(params, &rng, &particles);
+  double mean = 0.0, var_t = 0.0, var_r = 0.0;
+  for (const auto& p : particles) mean += p.trans_scale / particles.size();
+  for (const auto& p : particles) {
+    var_t += (p.trans_scale - 1.0) * (p.trans_scale - 1.0) / particles.size();
+    var_r += (p.rot_scale - 1.0) * (p.rot_scale - 1.0) / particles.size();
+  }
+  EXPECT_NEAR(mean, 1.0, 0.001);
+  EXPECT_NEAR(std::sqrt(var_t), 0.01, 0.001);
+  EXPECT_NEAR(std::sqrt(var_r), 0.02, 0.002);
+}
