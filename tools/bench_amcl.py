@@ -55,6 +55,7 @@ def time_updates(samples, particles, beams, model):
         MAP, 0, min_particles=particles, max_particles=particles, laser_max_beams=beams,
         laser_model_type=model, update_min_d=0.0, update_min_a=0.0, resample_interval=1,
         laser_z_hit=0.5, laser_z_rand=0.5, laser_sigma_hit=0.05,
+        odom_scale_sd_trans=0.01, odom_scale_sd_rot=0.02,
         initial_pose_x=5.0 + start[0], initial_pose_y=1.0 + start[1], initial_pose_a=start[2],
         initial_cov_xx=0.01, initial_cov_yy=0.01, initial_cov_aa=0.01)
     times = []

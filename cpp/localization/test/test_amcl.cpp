@@ -69,7 +69,7 @@ TEST(Amcl, TracksALoopDespiteOdometryScaleErrors) {
 // nothing that fixes the position along it. The robot drives its length, back and out again
 // with odometry that overstates translation by 3 %; returns the largest position error of the
 // third pass through the middle (after two corrections at the ends).
-double corridorReturnError(double scale_sd_trans) {
+double corridorReturnError(double scale_sd_trans, uint64_t seed) {
   OccupancyMap map;
   map.width = 250;
   map.height = 40;
@@ -84,7 +84,7 @@ double corridorReturnError(double scale_sd_trans) {
   params.filter.min_particles = 500;
   params.odom = {0.005, 0.005, 0.005, 0.005, scale_sd_trans, 0.0};
   params.initial_cov = {0.0004, 0, 0, 0, 0.0004, 0, 0, 0, 0.0004};
-  loc::Amcl amcl(params, map, 5);
+  loc::Amcl amcl(params, map, seed);
   double worst = 0.0;
   int step = 0;
   auto move = [&](const Pose2D& motion) {
@@ -104,10 +104,15 @@ double corridorReturnError(double scale_sd_trans) {
 }
 
 TEST(Amcl, LearnsTheOdometryScaleAndDeadReckonsWithIt) {
-  const double amcl_model = corridorReturnError(0.0);
-  const double with_scales = corridorReturnError(0.02);
-  EXPECT_GT(amcl_model, 0.07);  // 3 % of the ~4 m since the end wall was last in range
-  EXPECT_LT(with_scales, 0.06);
+  // Means over four filter seeds (one pass learns more in some than in others: 0.01-0.14 m
+  // with the scale factors, 0.13-0.17 m without, when written).
+  double amcl_model = 0.0, with_scales = 0.0;
+  for (uint64_t seed = 3; seed < 7; ++seed) {
+    amcl_model += corridorReturnError(0.0, seed) / 4.0;
+    with_scales += corridorReturnError(0.02, seed) / 4.0;
+  }
+  EXPECT_GT(amcl_model, 0.1);  // 3 % of the ~4 m since the end wall was last in range
+  EXPECT_LT(with_scales, 0.6 * amcl_model);
 }
 
 TEST(Amcl, UpdatesOnlyAfterMotionOrANoMotionRequest) {

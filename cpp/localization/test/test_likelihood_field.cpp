@@ -79,7 +79,7 @@ TEST(LaserModel, EndPointsSunkIntoASolidWallAreMisses) {
   const loc::LaserScan scan = loc::test::castScan(map, truth, 360);
   loc::ParticleSet particles = {{truth, 1.0}, {{0.8, 1.0, 0.0}, 1.0}, {{1.0, 1.2, 0.0}, 1.0}};
   model.weigh(scan, Pose2D(), &particles);
-  EXPECT_GT(particles[0].weight, 2.0 * particles[1].weight);
+  EXPECT_GT(particles[0].weight, 1.5 * particles[1].weight);  // ~1.75; 1 or less if hits
   EXPECT_GT(particles[0].weight, 2.0 * particles[2].weight);
 }
 
