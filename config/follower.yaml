@@ -42,6 +42,17 @@ catch_up_distance: 0.9       # after the leader's tour: this close to the leader
                              #   the 1.0 m the mission must end within, for the error of
                              #   the marker-based estimate of the leader's centre
 end_timeout: 60.0            # after the leader's tour: stop anyway after this long
+give_way_distance: 1.5       # give way (back along the follower's own trail, facing the
+                             #   leader) to a leader this near that is on its way; 0: never
+give_way_approach_speed: 0.08  # (m/s) on its way: the leader comes towards the follower this
+give_way_lateral: 0.7        #   fast, the follower within this of the leader's line, or
+give_way_stuck_time: 5.0     #   the leader, with a goal farther than give_way_goal_far, has
+give_way_stuck_motion: 0.3   #   moved less than give_way_stuck_motion for this long (its
+give_way_goal_far: 1.0       #   move_base finds no way past the follower)
+give_way_speed: 0.15         # (m/s) backing along the own trail (rear clearance checked)
+give_way_max_back: 3.0       # at most this far back per episode, then stand facing the leader
+give_way_hold: 1.5           # the leader off the way this long ends the episode
+give_way_timeout: 30.0       # an episode's limit, and the pause before the next one
 heading_source: marker       # 'marker' (marker pose + attachment) or 'tf' (look up
                              #   leader_frame in tf: ground truth, for comparison only)
 leader_frame: leader_tf/base_link       # used only with heading_source tf

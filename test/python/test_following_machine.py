@@ -132,7 +132,7 @@ def test_failed_goal_is_sent_again():
 
 
 def test_too_close_stops_and_closer_backs_off():
-    run = Run()
+    run = Run(give_way_distance=0.0)   # the leader's jump towards it is no reason to give way
     run.step(1.0, Pose2D(1.3, 0.0, 0.0))
     out = settle(run, 2.0, Pose2D(0.45, 0.0, 0.0))
     assert of(out, CancelGoal) and of(out, Velocity)[-1] == Velocity(0.0, 0.0)

@@ -24,6 +24,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
+from leader_follower.following.give_way import GiveWay
 from leader_follower.following.tracker import LeaderTracker
 from leader_follower.following.trail import Trail
 from leader_follower.following.types import (
@@ -45,6 +46,7 @@ class FollowerMachine:
         self.tracker = LeaderTracker(p.tracker_gate, p.max_leader_speed,
                                      predict_limit=p.predict_limit)
         self.trail = Trail(p.crumb_spacing, p.trail_reach, shortcut=p.trail_shortcut)
+        self.give_way = GiveWay(p)
         self.last_stamp = None        # the latest detection stamp fed to the tracker
         self.last_goal = None         # last goal sent (follow or explore)
         self.last_goal_time = None
@@ -88,6 +90,8 @@ class FollowerMachine:
         seen = self._observe(inputs)
         if inputs.follower is not None:
             self.trail.prune(inputs.follower)
+        self.give_way.observe(inputs.now, inputs.follower,
+                              self.tracker.estimate(inputs.now) if seen else None, goal)
         if seen:
             self._seen(inputs, ended)
         elif self.mode == DETECT_FOLLOW:
@@ -150,7 +154,44 @@ class FollowerMachine:
             self._stop(inputs.nav, "the leader's tour has ended and the follower caught up "
                        "with it (%.2f m apart)" % gap)
             return
+        if self._give_way(inputs, leader):
+            return
         self._follow(inputs, leader, gap, ended)
+
+    def _give_way(self, inputs, leader):
+        """Back along the follower's own trail while it stands on the leader's way (see
+        give_way.py); True while giving way."""
+        was = self.give_way.active
+        command, events = self.give_way.step(inputs.now, inputs.follower, leader,
+                                             self.tracker.velocity, inputs.rear_clearance)
+        for text in events:
+            self._out.append(Note(text))
+        if command is None:
+            if was:
+                self._out.append(Velocity(0.0, 0.0))
+            return False
+        if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
+            self._cancel(inputs.nav, 'giving way to the leader')
+        if command.linear == 0.0 and command.angular == 0.0:
+            # no room or trail left behind: stand, facing the leader
+            if not self._face(inputs, leader, self.params.face_tolerance):
+                self._out.append(Velocity(0.0, 0.0))
+            return True
+        self._turning = False
+        self._out.append(Velocity(command.linear, command.angular))
+        return True
+
+    def _end_give_way(self, inputs, age):
+        """The marker lost while giving way: go on with the predicted leader for
+        predict_limit, then end the episode; True while still giving way."""
+        if not self.give_way.active:
+            return False
+        if age is not None and age <= self.params.predict_limit and inputs.follower is not None:
+            return self._give_way(inputs, self.tracker.estimate(inputs.now))
+        self._out.append(Note(self.give_way.end(inputs.now, 'marker lost for %.2f s'
+                                                % (age or 0.0))))
+        self._out.append(Velocity(0.0, 0.0))
+        return False
 
     def _face(self, inputs, leader, limit):
         """Turn in place towards the leader when it is more than limit off the camera's
@@ -222,6 +263,8 @@ class FollowerMachine:
         if age is None:
             if inputs.now - self.start_time >= p.startup_grace:
                 self._start_search(inputs, 'no marker seen within %.1f s' % p.startup_grace)
+            return
+        if self._end_give_way(inputs, age):
             return
         if self._turning:
             self._out.append(Velocity(0.0, 0.0))

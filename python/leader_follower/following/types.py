@@ -55,6 +55,16 @@ class FollowerParams:
     explore_timeout: float = 60.0       # s (sim), explore's limit before searching again
     catch_up_distance: float = 1.0      # m, after the tour: this close to the leader is done
     end_timeout: float = 60.0           # s (sim) after the tour's end: stop even if not caught up
+    give_way_distance: float = 1.5      # m, a leader this near may need the follower's place
+    give_way_approach_speed: float = 0.08  # m/s of the leader towards the follower: on its way
+    give_way_lateral: float = 0.7       # m, ... when the follower is this near its line
+    give_way_stuck_time: float = 5.0    # s with a goal and no progress: the leader is stuck
+    give_way_stuck_motion: float = 0.3  # m, moving less than this in stuck_time: no progress
+    give_way_goal_far: float = 1.0      # m, a goal this far from the leader is not reached yet
+    give_way_speed: float = 0.15        # m/s, backing along the follower's own trail
+    give_way_max_back: float = 3.0      # m backed per give-way episode at most
+    give_way_hold: float = 1.5          # s off the leader's way before an episode ends
+    give_way_timeout: float = 30.0      # s, an episode's limit (and the pause after it)
 
     def validate(self, where='follower'):
         """Raise ValueError naming the parameter and its value."""

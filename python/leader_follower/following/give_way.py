@@ -1,0 +1,176 @@
+"""Giving way: a follower that stands on the leader's way backs off along its own trail.
+
+Parameters are FollowerParams' give_way_* fields (named without the prefix here). The
+follower is on the leader's way when the leader is within `distance` and either
+- approaches it: the leader's velocity towards the follower exceeds `approach_speed` and
+  the follower is within `lateral` of the line the leader drives along (it turned back); or
+- is stuck: the leader has had a goal (/leader_goal) farther than `goal_far` from it for
+  `stuck_time` and has moved less than `stuck_motion` in that time (its move_base finds
+  no way: in a narrow place the follower is the likely obstacle).
+Then the follower reverses along the way it came (its own breadcrumbs) at `speed`, so that
+its camera keeps facing the leader, at most `max_back` m per episode and only with room
+behind it (min_backoff_clearance of the laser's rear clearance; move_base checks every
+such command against the footprint too). The episode ends when the leader has not been on
+the way for `hold` s, or after `timeout` s (then none starts for `timeout` s); the state
+machine ends it too when the marker has not been seen for predict_limit. Time comes in as
+an argument, so unit tests drive it with a fake clock.
+"""
+import math
+from collections import deque, namedtuple
+
+GiveWayCommand = namedtuple('GiveWayCommand', 'linear angular')
+
+
+CRUMB_SPACING = 0.1   # m between two crumbs of the follower's own trail
+TRAIL_LENGTH = 8.0    # m of own trail kept
+LOOKAHEAD = 0.5       # m, the crumb steered to while backing is at least this far
+
+
+class OwnTrail:
+    """Where the follower has been, oldest first (so it can back the way it came)."""
+
+    def __init__(self, spacing, max_length):
+        self.spacing, self.max_length = spacing, max_length
+        self.points = []
+
+    def add(self, x, y):
+        if self.points and math.dist((x, y), self.points[-1]) < self.spacing - 1e-9:
+            return
+        self.points.append((x, y))
+        length = sum(math.dist(a, b) for a, b in zip(self.points, self.points[1:]))
+        while len(self.points) > 2 and length > self.max_length:
+            length -= math.dist(self.points[0], self.points[1])
+            self.points.pop(0)
+
+    def behind(self, x, y, lookahead):
+        """The crumb to back towards: the newest one at least lookahead away, after dropping
+        the newest ones nearer than that; None when the trail has run out."""
+        while self.points and math.dist((x, y), self.points[-1]) < lookahead:
+            self.points.pop()
+        return self.points[-1] if self.points else None
+
+
+def reverse_steer(follower, target, speed):
+    """(linear, angular) that backs the follower along the arc through target (pure
+    pursuit with a negative speed: the arc tangent to the robot's axis at its centre)."""
+    dx, dy = target[0] - follower.x, target[1] - follower.y
+    c, s = math.cos(follower.yaw), math.sin(follower.yaw)
+    x, y = c * dx + s * dy, -s * dx + c * dy
+    d2 = x * x + y * y
+    if d2 < 1e-9:
+        return 0.0, 0.0
+    curvature = 2.0 * y / d2
+    if x > 0:
+        # the crumb is ahead (the trail turns back): turn on the spot until it is behind
+        return 0.0, math.copysign(min(1.0, 4.0 * speed), -y if y else 1.0)
+    v = -speed
+    return v, max(-1.0, min(1.0, v * curvature))
+
+
+class GiveWay:
+    def __init__(self, params):
+        """params: following.types.FollowerParams (its give_way_* fields)."""
+        self.params = params
+        self.trail = OwnTrail(CRUMB_SPACING, TRAIL_LENGTH)
+        self.active = False
+        self.reason = None
+        self.start = None          # when the episode started
+        self.backed = 0.0          # m backed in this episode
+        self._last_xy = None       # the follower's position at the previous tick backing
+        self._off_since = None     # since when the leader has not been on the way
+        self._paused_until = None  # after an episode that hit its timeout
+        self._goal = None          # the leader's goal being watched for progress
+        self._goal_time = None     # when it was first seen
+        self._history = deque()    # (t, x, y) of the leader, for stuck_time
+
+    def observe(self, now, follower, leader, goal):
+        """Record the follower's trail (when not backing), the leader's goal and the
+        leader's position (a Pose2D estimate, or None when not seen)."""
+        if follower is not None and not self.active:
+            self.trail.add(follower.x, follower.y)
+        key = None if goal is None or goal.ended else (goal.room, goal.pose)
+        if key != self._goal:
+            self._goal, self._goal_time = key, now
+        if leader is not None:
+            self._history.append((now, leader.x, leader.y))
+        keep = 2.0 * self.params.give_way_stuck_time
+        while self._history and self._history[0][0] < now - keep:
+            self._history.popleft()
+
+    def on_way(self, now, follower, leader, velocity):
+        """Why the follower stands on the leader's way, or None."""
+        p = self.params
+        gap = math.dist((follower.x, follower.y), (leader.x, leader.y))
+        if gap > p.give_way_distance or gap < 1e-6:
+            return None
+        ux, uy = (follower.x - leader.x) / gap, (follower.y - leader.y) / gap
+        vx, vy = velocity
+        closing = vx * ux + vy * uy
+        speed = math.hypot(vx, vy)
+        if closing > p.give_way_approach_speed and speed > 0:
+            # the follower's distance from the leader's line of travel
+            off = abs(vx * (follower.y - leader.y) - vy * (follower.x - leader.x)) / speed
+            if off <= p.give_way_lateral:
+                return 'the leader comes towards the follower (%.2f m/s, %.2f m away, %.2f m ' \
+                    'off its line)' % (closing, gap, off)
+        stuck = self._stuck(now, leader)
+        if stuck is not None:
+            return stuck + ', %.2f m from the follower' % gap
+        return None
+
+    def _stuck(self, now, leader):
+        p = self.params
+        if self._goal is None or now - self._goal_time < p.give_way_stuck_time:
+            return None
+        gx, gy = self._goal[1][0], self._goal[1][1]
+        if math.dist((gx, gy), (leader.x, leader.y)) <= p.give_way_goal_far:
+            return None
+        window = [(x, y) for t, x, y in self._history if t >= now - p.give_way_stuck_time]
+        older = [t for t, _, _ in self._history if t < now - p.give_way_stuck_time + 0.5]
+        if not older or not window:
+            return None
+        moved = max(math.dist(xy, (leader.x, leader.y)) for xy in window)
+        if moved >= p.give_way_stuck_motion:
+            return None
+        return 'the leader has not moved towards room %s for %.1f s (moved %.2f m)' \
+            % (self._goal[0], now - self._goal_time, moved)
+
+    def step(self, now, follower, leader, velocity, rear_clearance):
+        """(command or None, events): a GiveWayCommand while giving way, None otherwise;
+        events are the texts of an episode's start and end, for the log."""
+        p, events = self.params, []
+        why = self.on_way(now, follower, leader, velocity)
+        if not self.active:
+            paused = self._paused_until is not None and now < self._paused_until
+            if why is None or paused:
+                return None, events
+            self.active, self.reason, self.start = True, why, now
+            self.backed, self._last_xy, self._off_since = 0.0, None, None
+            events.append('giving way: %s: backing along its own trail' % why)
+        if self._last_xy is not None:
+            self.backed += math.dist(self._last_xy, (follower.x, follower.y))
+        self._last_xy = (follower.x, follower.y)
+        if why is None:
+            self._off_since = now if self._off_since is None else self._off_since
+            if now - self._off_since >= p.give_way_hold:
+                events.append(self.end(now, 'the leader has not been on the way for %.1f s'
+                                       % p.give_way_hold))
+                return None, events
+        else:
+            self._off_since = None
+        if now - self.start > p.give_way_timeout:
+            self._paused_until = now + p.give_way_timeout
+            events.append(self.end(now, 'giving way took longer than %.0f s'
+                                   % p.give_way_timeout))
+            return None, events
+        target = self.trail.behind(follower.x, follower.y, LOOKAHEAD)
+        room = rear_clearance is None or rear_clearance >= p.min_backoff_clearance
+        if target is None or self.backed >= p.give_way_max_back or not room:
+            return GiveWayCommand(0.0, 0.0), events
+        return GiveWayCommand(*reverse_steer(follower, target, p.give_way_speed)), events
+
+    def end(self, now, why):
+        """End the episode (the machine calls this when the marker is lost, too)."""
+        self.active = False
+        return 'giving way ends: %s (backed %.2f m in %.1f s)' % (why, self.backed,
+                                                                  now - self.start)

@@ -1,0 +1,191 @@
+"""Giving way (following.give_way and the machine's use of it), with a fake clock."""
+import math
+
+from leader_follower.following.give_way import GiveWay, OwnTrail, reverse_steer
+from leader_follower.following.machine import FollowerMachine
+from leader_follower.following.types import (
+    DETECT_FOLLOW, NAV_IDLE, FollowerParams, Inputs, ModeChange, Note, Velocity)
+from leader_follower.goal_geometry import Pose2D
+from leader_follower.leader_goal import parse_leader_goal
+
+EAST_ROOM = parse_leader_goal(['east', [6.0, 0.0, 0, 0, 0, 0, 1]])
+WEST_ROOM = parse_leader_goal(['west', [-6.0, 0.0, 0, 0, 0, 1, 0]])
+
+
+def walked(give_way, points, start=0.0, goal=None):
+    """The follower walked east through points (one a tick), unseen leader."""
+    for k, (x, y) in enumerate(points):
+        give_way.observe(start + 0.1 * k, Pose2D(x, y, 0.0), None, goal)
+
+
+def test_own_trail_keeps_spaced_crumbs_and_backs_to_the_newest_far_enough():
+    trail = OwnTrail(0.1, 8.0)
+    for k in range(31):
+        trail.add(0.05 * k, 0.0)
+    assert len(trail.points) == 16
+    assert trail.behind(1.5, 0.0, 0.5) == (1.0, 0.0)
+    assert trail.points[-1] == (1.0, 0.0)
+    short = OwnTrail(0.1, 8.0)
+    for k in range(5):
+        short.add(0.1 * k, 0.0)
+    assert short.behind(0.4, 0.0, 0.5) is None and not short.points
+
+
+def test_own_trail_drops_the_oldest_beyond_its_length():
+    trail = OwnTrail(0.1, 1.0)
+    for k in range(50):
+        trail.add(0.1 * k, 0.0)
+    length = sum(math.dist(a, b) for a, b in zip(trail.points, trail.points[1:]))
+    assert length <= 1.0 + 1e-9 and trail.points[-1] == (4.9, 0.0)
+
+
+def test_reverse_steer_backs_straight_and_turns_its_rear_towards_the_crumb():
+    assert reverse_steer(Pose2D(0, 0, 0), (-1.0, 0.0), 0.15) == (-0.15, 0.0)
+    v, w = reverse_steer(Pose2D(0, 0, 0), (-1.0, 0.5), 0.15)
+    assert v == -0.15 and w < 0      # rear swings left: the heading turns right
+    v, w = reverse_steer(Pose2D(0, 0, 0), (1.0, 0.5), 0.15)
+    assert v == 0.0 and w != 0.0     # a crumb ahead: turn on the spot first
+
+
+def test_an_approaching_leader_is_on_the_way_a_receding_or_passing_one_is_not():
+    give_way = GiveWay(FollowerParams())
+    follower = Pose2D(0.0, 0.0, 0.0)
+    assert 'comes towards' in give_way.on_way(0.0, follower, Pose2D(1.2, 0.0, math.pi),
+                                              (-0.2, 0.0))
+    assert give_way.on_way(0.0, follower, Pose2D(1.2, 0.0, 0.0), (0.2, 0.0)) is None
+    # passing 1 m to the side, heading west
+    assert give_way.on_way(0.0, follower, Pose2D(1.2, 1.0, math.pi), (-0.2, 0.0)) is None
+    # far away
+    assert give_way.on_way(0.0, follower, Pose2D(3.0, 0.0, math.pi), (-0.2, 0.0)) is None
+
+
+def test_a_leader_stuck_with_a_far_goal_is_on_the_way_after_stuck_time_only():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    follower, leader = Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0)
+    t = 0.0
+    while t < p.give_way_stuck_time - 0.5:
+        give_way.observe(t, follower, leader, WEST_ROOM)
+        assert give_way.on_way(t, follower, leader, (0.0, 0.0)) is None
+        t += 0.1
+    while t < p.give_way_stuck_time + 0.5:
+        give_way.observe(t, follower, leader, WEST_ROOM)
+        t += 0.1
+    assert 'has not moved towards room west' in give_way.on_way(t, follower, leader, (0.0, 0.0))
+    # a new goal restarts the wait
+    give_way.observe(t, follower, leader, EAST_ROOM)
+    assert give_way.on_way(t + 0.1, follower, leader, (0.0, 0.0)) is None
+
+
+def test_a_leader_at_its_goal_or_moving_is_not_stuck():
+    p = FollowerParams()
+    at_goal = GiveWay(p)
+    moving = GiveWay(p)
+    follower = Pose2D(-5.0, 0.0, 0.0)
+    for k in range(100):
+        t = 0.1 * k
+        at_goal.observe(t, follower, Pose2D(-6.0, 0.3, 0.0), WEST_ROOM)
+        moving.observe(t, follower, Pose2D(-5.5 + 0.1 * t, 1.0, 0.0), WEST_ROOM)
+    assert at_goal.on_way(10.0, follower, Pose2D(-6.0, 0.3, 0.0), (0.0, 0.0)) is None
+    assert moving.on_way(10.0, follower, Pose2D(-4.5, 1.0, 0.0), (0.1, 0.0)) is None
+
+
+def test_an_episode_backs_along_the_trail_up_to_max_back_then_stands():
+    give_way = GiveWay(FollowerParams(give_way_max_back=1.0))
+    walked(give_way, [(0.05 * k, 0.0) for k in range(61)])     # 0 -> 3 m east
+    leader, towards = Pose2D(4.2, 0.0, math.pi), (-0.2, 0.0)
+    x, t, commands = 3.0, 10.0, []
+    command, events = give_way.step(t, Pose2D(x, 0.0, 0.0), leader, towards, None)
+    assert events and events[0].startswith('giving way: the leader comes towards')
+    while command.linear < 0:
+        commands.append(command)
+        x += command.linear * 0.1
+        t += 0.1
+        leader = leader._replace(x=x + 1.2)
+        command, _ = give_way.step(t, Pose2D(x, 0.0, 0.0), leader, towards, None)
+    assert 0.95 <= 3.0 - x <= 1.2
+    assert command == (0.0, 0.0) and give_way.active
+    assert all(c.angular == 0.0 for c in commands)
+
+
+def test_an_episode_ends_when_the_leader_has_been_off_the_way_for_hold():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    walked(give_way, [(0.05 * k, 0.0) for k in range(41)])
+    follower = Pose2D(2.0, 0.0, 0.0)
+    give_way.step(5.0, follower, Pose2D(3.0, 0.0, math.pi), (-0.2, 0.0), None)
+    away, t, events = Pose2D(3.0, 0.0, 0.0), 5.1, []
+    while give_way.active:
+        command, news = give_way.step(t, follower, away, (0.2, 0.0), None)
+        events += news
+        t += 0.1
+    assert command is None and t - 5.1 >= p.give_way_hold - 1e-9
+    assert events[-1].startswith('giving way ends: the leader has not been on the way')
+
+
+def test_no_room_behind_means_standing_and_a_timeout_pauses_new_episodes():
+    p = FollowerParams(give_way_timeout=3.0)
+    give_way = GiveWay(p)
+    walked(give_way, [(0.05 * k, 0.0) for k in range(41)])
+    follower, leader, towards = Pose2D(2.0, 0.0, 0.0), Pose2D(3.0, 0.0, math.pi), (-0.2, 0.0)
+    command, _ = give_way.step(5.0, follower, leader, towards, rear_clearance=0.05)
+    assert command == (0.0, 0.0)
+    t, events = 5.1, []
+    while give_way.active:
+        _, news = give_way.step(t, follower, leader, towards, 0.05)
+        events += news
+        t += 0.1
+    assert 'longer than 3 s' in events[-1]
+    assert give_way.step(t + 1.0, follower, leader, towards, 0.05) == (None, [])
+    command, _ = give_way.step(t + 3.5, follower, leader, towards, 0.05)
+    assert command is not None
+
+
+def machine_run(params, ticks, leader_at, follower_at, goal=WEST_ROOM, rear=1.0):
+    machine = FollowerMachine(params, start_time=0.0)
+    out = []
+    for k in range(ticks):
+        now = 0.1 * k
+        out.append(machine.step(Inputs(now, follower_at(now), leader_at(now), now - 0.05, goal,
+                                       False, NAV_IDLE, 1.0, rear)))
+    return machine, out
+
+
+def test_the_machine_backs_away_from_a_leader_coming_back_and_logs_why():
+    # the follower drove east behind the leader; at 10 s the leader turns back towards it
+    def leader_at(t):
+        return Pose2D(1.0 + 0.2 * t, 0.0, 0.0) if t < 10 else \
+            Pose2D(3.0 - 0.2 * (t - 10), 0.0, math.pi)
+
+    def follower_at(t):
+        return Pose2D(min(0.2 * t, 2.0), 0.0, 0.0)
+
+    machine, out = machine_run(FollowerParams(), 160, leader_at, follower_at)
+    notes = [c.text for tick in out for c in tick if isinstance(c, Note)]
+    assert any(n.startswith('giving way: the leader comes towards') for n in notes)
+    backing = [c for tick in out[100:] for c in tick if isinstance(c, Velocity) and c.linear < 0]
+    assert backing and all(c.linear == -FollowerParams().give_way_speed for c in backing)
+    assert machine.mode == DETECT_FOLLOW
+    assert not [c for tick in out for c in tick if isinstance(c, ModeChange)]
+
+
+def test_the_machine_gives_way_to_a_stuck_leader_and_ends_when_the_marker_is_lost():
+    p = FollowerParams()
+    machine = FollowerMachine(p, start_time=0.0)
+    follower, leader = Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, math.pi)
+    out = []
+    for k in range(120):
+        x = 0.01 * k   # the follower crept east before, so it has a trail to back along
+        now = 0.1 * k
+        out += machine.step(Inputs(now, follower._replace(x=x - 1.2), leader, now - 0.05,
+                                   EAST_ROOM if now < 1.0 else WEST_ROOM, False, NAV_IDLE, 1.0,
+                                   1.0))
+    assert machine.give_way.active
+    assert any(isinstance(c, Note) and 'has not moved towards room west' in c.text for c in out)
+    t, ends = 12.0, []
+    while t < 12.0 + p.predict_limit + 0.5:
+        ends += [c.text for c in machine.step(Inputs(t, follower, None, None, WEST_ROOM, False,
+                                                     NAV_IDLE, 1.0, 1.0)) if isinstance(c, Note)]
+        t += 0.1
+    assert not machine.give_way.active
+    assert any(e.startswith('giving way ends: marker lost') for e in ends)
