@@ -66,6 +66,7 @@ cmd_vel_topic: cmd_vel_request  # the follower's own velocity commands (relative
                                # them to cmd_vel
 rate: 10.0                   # (Hz, sim time) state machine ticks
 scan_topic: /follower/scan   # laser for the turn/back-off clearance checks; '' disables them
+map_topic: /map              # the map: explore's first goal is kept in its free space; '' off
 server_timeout: 30.0         # wait this long for move_base at start (then goals wait)
 leader: leader               # the robot that carries the marker
 # marker_height, marker_front_x, marker_back_x, marker_sides, marker_side_x, marker_side_y

@@ -34,6 +34,8 @@ from leader_follower.freshness import detection_age, is_fresh
 from leader_follower.transforms import normalize_angle, yaw_of
 
 EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+SPOT_CLEARANCE = 0.25  # m of free map round a spot the follower chooses itself (the Waffle's
+#                        circumscribed radius): move_base refuses goals in obstacles
 SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
 
 
@@ -386,7 +388,7 @@ class FollowerMachine:
             self._search_again(inputs, 'no marker after rotate&search at room %s'
                                % self.last_room.room)
             return
-        self._via = self._heading_spot(inputs.follower)
+        self._via = self._heading_spot(inputs.follower, inputs.free_space)
         if self._via is not None:
             self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
                         'where the leader was heading, then to room %s'
@@ -398,15 +400,18 @@ class FollowerMachine:
             self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
 
-    def _heading_spot(self, follower):
+    def _heading_spot(self, follower, free_space=None):
         """lookahead beyond where the leader was last seen along its heading (a search that
         starts the way the leader went, so that the way to its room is the leader's way
-        too), once per loss; None when unknown or near."""
+        too), once per loss, or as far as the map leaves free space that way; None when
+        unknown or near."""
         seen, heading = self.last_leader, self.tracker.heading()
         if self._via_used or seen is None or heading is None or follower is None:
             return None
         self._via_used = True
         d = self.params.lookahead
+        if free_space is not None:
+            d = free_space.reach(seen.x, seen.y, heading, d, SPOT_CLEARANCE)
         spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
                           heading)
         near = self.params.following_distance + self.params.goal_displacement

@@ -109,6 +109,7 @@ class Inputs:
     nav: str = NAV_IDLE
     turn_clearance: Optional[float] = None  # m, clearance.turn_clearance of the latest scan
     rear_clearance: Optional[float] = None  # m, clearance.rear_clearance of the latest scan
+    free_space: object = None               # free_space.FreeSpace of the map, None without
 
 
 SendGoal = namedtuple('SendGoal', 'pose reason')

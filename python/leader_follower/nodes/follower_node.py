@@ -9,13 +9,16 @@ import time
 import actionlib
 import rospy
 import tf2_ros
+import numpy as np
 from actionlib_msgs.msg import GoalStatus, GoalStatusArray
 from geometry_msgs.msg import Twist
+from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import clearance
+from leader_follower.following.free_space import FreeSpace
 from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.types import (NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED,
                                              CancelGoal, Exit, FollowerParams, Inputs,
@@ -88,6 +91,10 @@ class FollowerNode:
         if scan_topic:
             self.lockstep.subscribe(scan_topic, LaserScan, guarded(self.on_scan, where),
                                     queue_size=1)
+        self.free_space = None
+        map_topic = private('map_topic', '/map', where)
+        if map_topic:
+            rospy.Subscriber(map_topic, OccupancyGrid, guarded(self.on_map, where), queue_size=1)
         self.handle = None
         self.reported = None          # the failed goal handle already logged
         self.abandoned = None         # the goal handle the watchdog gave up (counts as failed)
@@ -145,6 +152,12 @@ class FollowerNode:
                                        scan.range_min, scan.range_max, pose)
         self.turn_clearance = clearance.turn_clearance(points)
         self.rear_clearance = clearance.rear_clearance(points)
+
+    def on_map(self, grid):
+        info = grid.info
+        cells = np.asarray(grid.data, dtype=np.int16).reshape(info.height, info.width)
+        self.free_space = FreeSpace(cells, info.resolution, info.origin.position.x,
+                                    info.origin.position.y)
 
     def lookup(self, target, source):
         try:
@@ -206,7 +219,7 @@ class FollowerNode:
         follower = geo.pose2d_from_transform(*transform_parts(base)) if base else None
         inputs = Inputs(rospy.get_time(), follower, self.leader, self.detection_stamp,
                         self.leader_goal(), self.mission_ended, self.nav_status(),
-                        self.turn_clearance, self.rear_clearance)
+                        self.turn_clearance, self.rear_clearance, self.free_space)
         for command in self.machine.step(inputs):
             self.apply(command)
 

@@ -1,0 +1,39 @@
+"""Free space of the map (an occupancy grid as map_server publishes it): where a goal of the
+follower's own choosing may lie, and how far a straight line from a spot stays free."""
+import math
+
+import numpy as np
+
+OCCUPIED = 50   # a cell of this occupancy (percent) or more is an obstacle; -1 is unknown
+
+
+class FreeSpace:
+    def __init__(self, cells, resolution, origin_x, origin_y):
+        """cells: (height, width) occupancy in percent, -1 unknown, row 0 at origin_y;
+        the grid's origin yaw is taken as 0 (map_server's maps)."""
+        cells = np.asarray(cells)
+        self.free = (cells >= 0) & (cells < OCCUPIED)
+        self.resolution, self.origin = float(resolution), (float(origin_x), float(origin_y))
+
+    def clear(self, x, y, radius):
+        """True when every cell within radius of (x, y) is known and free (and in the map)."""
+        res, (ox, oy) = self.resolution, self.origin
+        height, width = self.free.shape
+        c0, c1 = math.floor((x - radius - ox) / res), math.floor((x + radius - ox) / res)
+        r0, r1 = math.floor((y - radius - oy) / res), math.floor((y + radius - oy) / res)
+        if c0 < 0 or r0 < 0 or c1 >= width or r1 >= height:
+            return False
+        cols = ox + (np.arange(c0, c1 + 1) + 0.5) * res - x
+        rows = oy + (np.arange(r0, r1 + 1) + 0.5) * res - y
+        near = np.hypot(cols[None, :], rows[:, None]) <= radius + 0.5 * res
+        return bool(np.all(self.free[r0:r1 + 1, c0:c1 + 1][near]))
+
+    def reach(self, x, y, heading, length, radius, step=0.05):
+        """How far (m, at most length) a disc of radius can go from (x, y) along heading
+        before it touches an obstacle, unknown space or the map's edge."""
+        reached, d = 0.0, step
+        while d <= length + 1e-9:
+            if not self.clear(x + d * math.cos(heading), y + d * math.sin(heading), radius):
+                break
+            reached, d = d, d + step
+        return reached

@@ -1,0 +1,54 @@
+"""following.free_space on a small grid, and explore's first goal kept inside it."""
+import math
+
+import numpy as np
+
+from leader_follower.following.free_space import FreeSpace
+from leader_follower.following.machine import FollowerMachine
+from leader_follower.following.types import (
+    EXPLORE, NAV_IDLE, FollowerParams, Inputs, SendGoal)
+from leader_follower.goal_geometry import Pose2D
+from leader_follower.leader_goal import parse_leader_goal
+
+
+def corridor():
+    """A 6 x 2 m map at 0.05 m/cell: free for x < 4, a wall beyond, unknown for y > 1.8."""
+    cells = np.zeros((40, 120), dtype=int)
+    cells[:, 80:] = 100
+    cells[36:, :] = -1
+    return FreeSpace(cells, 0.05, 0.0, 0.0)
+
+
+def test_clear_needs_known_free_cells_all_round_and_inside_the_map():
+    space = corridor()
+    assert space.clear(2.0, 1.0, 0.25)
+    assert not space.clear(3.9, 1.0, 0.25)      # the wall at x = 4
+    assert not space.clear(2.0, 1.7, 0.25)      # unknown above y = 1.8
+    assert not space.clear(0.1, 1.0, 0.25)      # the map's edge
+
+
+def test_reach_stops_short_of_the_wall():
+    space = corridor()
+    assert math.isclose(space.reach(2.0, 1.0, 0.0, 1.0, 0.25), 1.0)
+    assert 1.6 <= space.reach(2.0, 1.0, 0.0, 3.0, 0.25) <= 1.76
+
+
+def test_explore_first_goal_stops_where_the_free_space_does():
+    params = FollowerParams(lookahead=2.0, startup_grace=0.5, search_angle=0.5,
+                            following_distance=0.8, stop_distance=0.5)
+    machine = FollowerMachine(params, start_time=0.0)
+    goal = parse_leader_goal(['east', [5.0, 1.0, 0, 0, 0, 0, 1]])
+    follower, space, out, t = Pose2D(1.0, 1.0, 0.0), corridor(), [], 0.0
+    while t < 2.0:   # the leader seen driving east at 0.2 m/s towards the wall
+        leader = Pose2D(2.0 + 0.2 * t, 1.0, 0.0)
+        out += machine.step(Inputs(t, follower, leader, t - 0.05, goal, False, NAV_IDLE,
+                                   1.0, 1.0, space))
+        t += 0.1
+    while machine.mode != EXPLORE and t < 30.0:
+        follower = follower._replace(yaw=follower.yaw + 0.09)
+        out = machine.step(Inputs(t, follower, None, None, goal, False, NAV_IDLE, 1.0, 1.0,
+                                  space))
+        t += 0.1
+    assert machine.mode == EXPLORE
+    sent = [c.pose for c in out if isinstance(c, SendGoal)]
+    assert sent and sent[0].x < 4.0 - 0.25 and sent[0].x > 2.4
