@@ -77,6 +77,18 @@ def test_a_leader_stuck_with_a_far_goal_is_on_the_way_after_stuck_time_only():
     assert give_way.on_way(t + 0.1, follower, leader, (0.0, 0.0)) is None
 
 
+def test_a_leader_seen_again_after_a_gap_is_not_stuck_at_once():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    follower, leader = Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0)
+    for k in range(20):
+        give_way.observe(0.1 * k, follower, leader, WEST_ROOM)
+    for k in range(100):
+        give_way.observe(2.0 + 0.1 * k, follower, None, WEST_ROOM)
+    give_way.observe(12.0, follower, leader, WEST_ROOM)
+    assert give_way.on_way(12.0, follower, leader, (0.0, 0.0)) is None
+
+
 def test_a_leader_at_its_goal_or_moving_is_not_stuck():
     p = FollowerParams()
     at_goal = GiveWay(p)

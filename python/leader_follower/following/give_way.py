@@ -23,6 +23,7 @@ GiveWayCommand = namedtuple('GiveWayCommand', 'linear angular')
 
 CRUMB_SPACING = 0.1   # m between two crumbs of the follower's own trail
 TRAIL_LENGTH = 8.0    # m of own trail kept
+STUCK_GAP = 0.5      # s, longer gaps between sightings: not seen stuck all along
 LOOKAHEAD = 0.5       # m, the crumb steered to while backing is at least this far
 
 
@@ -125,11 +126,13 @@ class GiveWay:
         gx, gy = self._goal[1][0], self._goal[1][1]
         if math.dist((gx, gy), (leader.x, leader.y)) <= p.give_way_goal_far:
             return None
-        window = [(x, y) for t, x, y in self._history if t >= now - p.give_way_stuck_time]
-        older = [t for t, _, _ in self._history if t < now - p.give_way_stuck_time + 0.5]
-        if not older or not window:
+        start = now - p.give_way_stuck_time
+        window = [(t, x, y) for t, x, y in self._history if t >= start]
+        # seen all along (a leader out of sight may have moved and come back)
+        times = [start] + [t for t, _, _ in window] + [now]
+        if not window or max(b - a for a, b in zip(times, times[1:])) > STUCK_GAP:
             return None
-        moved = max(math.dist(xy, (leader.x, leader.y)) for xy in window)
+        moved = max(math.dist((x, y), (leader.x, leader.y)) for _, x, y in window)
         if moved >= p.give_way_stuck_motion:
             return None
         return 'the leader has not moved towards room %s for %.1f s (moved %.2f m)' \
