@@ -129,6 +129,7 @@ def test_an_episode_ends_when_the_leader_has_been_off_the_way_for_hold():
     away, t, events = Pose2D(3.0, 0.0, 0.0), 5.1, []
     while give_way.active:
         command, news = give_way.step(t, follower, away, (0.2, 0.0), None)
+        assert command in (None, (0.0, 0.0))   # standing (facing it) while it goes
         events += news
         t += 0.1
     assert command is None and t - 5.1 >= p.give_way_hold - 1e-9

@@ -11,9 +11,10 @@ Then the follower reverses along the way it came (its own breadcrumbs) at `speed
 its camera keeps facing the leader, at most `max_back` m per episode and only with room
 behind it (min_backoff_clearance of the laser's rear clearance; move_base checks every
 such command against the footprint too). The episode ends when the leader has not been on
-the way for `hold` s, or after `timeout` s (then none starts for `timeout` s); the state
-machine ends it too when the marker has not been seen for predict_limit. Time comes in as
-an argument, so unit tests drive it with a fake clock.
+the way for `hold` s (meanwhile the follower stands, facing it as it goes by), or after
+`timeout` s (then none starts for `timeout` s); the state machine ends it too when the
+marker has not been seen for predict_limit. Time comes in as an argument, so unit tests
+drive it with a fake clock.
 """
 import math
 from collections import deque, namedtuple
@@ -159,6 +160,8 @@ class GiveWay:
                 events.append(self.end(now, 'the leader has not been on the way for %.1f s'
                                        % p.give_way_hold))
                 return None, events
+            # the leader is going by: stand (the machine turns to face it, to keep it in view)
+            return GiveWayCommand(0.0, 0.0), events
         else:
             self._off_since = None
         if now - self.start > p.give_way_timeout:
