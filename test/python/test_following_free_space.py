@@ -52,3 +52,17 @@ def test_explore_first_goal_stops_where_the_free_space_does():
     assert machine.mode == EXPLORE
     sent = [c.pose for c in out if isinstance(c, SendGoal)]
     assert sent and sent[0].x < 4.0 - 0.25 and sent[0].x > 2.4
+
+
+def test_a_goal_in_a_wall_moves_towards_the_follower_into_free_space():
+    machine = FollowerMachine(FollowerParams(lookahead=10.0, speed_lead=0.0), start_time=0.0)
+    follower, space = Pose2D(1.0, 1.0, 0.0), corridor()
+    out = []
+    for k in range(15):   # a leader wrongly seen inside the wall at x = 4.6
+        t = 0.1 * k
+        out += machine.step(Inputs(t, follower, Pose2D(5.4, 1.0, 0.0), t - 0.05, None, False,
+                                   NAV_IDLE, 1.0, 1.0, space))
+    sent = [c.pose for c in out if isinstance(c, SendGoal)]
+    assert sent and all(space.clear(g.x, g.y, 0.25) for g in sent)
+    assert 3.6 <= sent[0].x <= 3.76
+    assert machine.last_goal.x > 4.5   # the machine's own goal, for its change checks

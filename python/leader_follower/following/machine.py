@@ -36,6 +36,7 @@ from leader_follower.transforms import normalize_angle, yaw_of
 EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
 SPOT_CLEARANCE = 0.25  # m of free map round a spot the follower chooses itself (the Waffle's
 #                        circumscribed radius): move_base refuses goals in obstacles
+FREE_STEP = 0.05      # m, steps of a goal moved out of an obstacle towards the follower
 SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
 
 
@@ -66,6 +67,7 @@ class FollowerMachine:
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
+        self._free_space = self._follower = None   # of the current tick, for _send
 
     @property
     def last_leader(self):
@@ -74,6 +76,7 @@ class FollowerMachine:
     def step(self, inputs):
         """Commands for this tick (a list of following.types namedtuples)."""
         self._out = []
+        self._free_space, self._follower = inputs.free_space, inputs.follower
         if self.mode == STOPPED:
             return self._out
         goal = inputs.leader_goal
@@ -123,8 +126,22 @@ class FollowerMachine:
         self.mode, self.reason = mode, reason
 
     def _send(self, pose, now, reason):
-        self._out.append(SendGoal(pose, reason))
+        self._out.append(SendGoal(self._in_free_space(pose), reason))
         self.last_goal, self.last_goal_time = pose, now
+
+    def _in_free_space(self, pose):
+        """A goal whose spot is not free on the map (a bad estimate of the leader put a
+        crumb in a wall) moves towards the follower until it is; as it is otherwise."""
+        space, follower = self._free_space, self._follower
+        if space is None or follower is None or space.clear(pose.x, pose.y, SPOT_CLEARANCE):
+            return pose
+        gap = geo.distance(pose, follower)
+        for k in range(1, int(gap / FREE_STEP) + 1):
+            t = k * FREE_STEP / gap
+            x, y = pose.x + t * (follower.x - pose.x), pose.y + t * (follower.y - pose.y)
+            if space.clear(x, y, SPOT_CLEARANCE):
+                return pose._replace(x=x, y=y)
+        return pose
 
     def _cancel(self, nav, reason):
         """Forget the goal; a finished one too, so the next tick's nav state is idle."""
