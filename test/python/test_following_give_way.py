@@ -202,3 +202,29 @@ def test_the_machine_gives_way_to_a_stuck_leader_and_ends_when_the_marker_is_los
         t += 0.1
     assert not machine.give_way.active
     assert any(e.startswith('giving way ends: marker lost') for e in ends)
+
+
+def test_the_machine_stands_and_turns_towards_a_leader_going_by():
+    p = FollowerParams()
+    machine = FollowerMachine(p, start_time=0.0)
+    follower = Pose2D(2.0, 0.0, 0.0)
+    machine.give_way.trail.points = [(0.1 * k, 0.0) for k in range(21)]
+    t = 5.0
+    out = machine.step(Inputs(t, follower, Pose2D(3.2, 0.0, math.pi), t - 0.05, WEST_ROOM, False,
+                              NAV_IDLE, 1.0, 1.0))
+    assert not machine.give_way.active   # the tracker has no velocity yet
+    machine.tracker.velocity = (-0.2, 0.0)
+    out = machine.step(Inputs(t + 0.1, follower, Pose2D(3.18, 0.0, math.pi), t + 0.05,
+                              WEST_ROOM, False, NAV_IDLE, 1.0, 1.0))
+    assert machine.give_way.active and of_kind(out, Velocity)[-1].linear < 0
+    # the leader swerves: 0.8 m to the follower's left and going by
+    beside = Pose2D(2.6, 0.8, math.pi)
+    machine.tracker.pose, machine.tracker.velocity = beside, (-0.2, 0.0)
+    out = machine.step(Inputs(t + 0.2, follower, beside, t + 0.15, WEST_ROOM, False, NAV_IDLE,
+                              1.0, 1.0))
+    velocity = of_kind(out, Velocity)[-1]
+    assert machine.give_way.active and velocity.linear == 0.0 and velocity.angular > 0
+
+
+def of_kind(commands, kind):
+    return [c for c in commands if isinstance(c, kind)]
