@@ -24,6 +24,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
+from leader_follower.following.give_way import GiveWay
 from leader_follower.following.tracker import LeaderTracker
 from leader_follower.following.trail import Trail
 from leader_follower.following.types import (
@@ -33,6 +34,9 @@ from leader_follower.freshness import detection_age, is_fresh
 from leader_follower.transforms import normalize_angle, yaw_of
 
 EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+SPOT_CLEARANCE = 0.25  # m of free map round a spot the follower chooses itself (the Waffle's
+#                        circumscribed radius): move_base refuses goals in obstacles
+FREE_STEP = 0.05      # m, steps of a goal moved out of an obstacle towards the follower
 SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
 
 
@@ -45,6 +49,7 @@ class FollowerMachine:
         self.tracker = LeaderTracker(p.tracker_gate, p.max_leader_speed,
                                      predict_limit=p.predict_limit)
         self.trail = Trail(p.crumb_spacing, p.trail_reach, shortcut=p.trail_shortcut)
+        self.give_way = GiveWay(p)
         self.last_stamp = None        # the latest detection stamp fed to the tracker
         self.last_goal = None         # last goal sent (follow or explore)
         self.last_goal_time = None
@@ -62,6 +67,7 @@ class FollowerMachine:
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
+        self._free_space = self._follower = None   # of the current tick, for _send
 
     @property
     def last_leader(self):
@@ -70,6 +76,7 @@ class FollowerMachine:
     def step(self, inputs):
         """Commands for this tick (a list of following.types namedtuples)."""
         self._out = []
+        self._free_space, self._follower = inputs.free_space, inputs.follower
         if self.mode == STOPPED:
             return self._out
         goal = inputs.leader_goal
@@ -88,6 +95,8 @@ class FollowerMachine:
         seen = self._observe(inputs)
         if inputs.follower is not None:
             self.trail.prune(inputs.follower)
+        self.give_way.observe(inputs.now, inputs.follower,
+                              self.tracker.estimate(inputs.now) if seen else None, goal)
         if seen:
             self._seen(inputs, ended)
         elif self.mode == DETECT_FOLLOW:
@@ -117,8 +126,22 @@ class FollowerMachine:
         self.mode, self.reason = mode, reason
 
     def _send(self, pose, now, reason):
-        self._out.append(SendGoal(pose, reason))
+        self._out.append(SendGoal(self._in_free_space(pose), reason))
         self.last_goal, self.last_goal_time = pose, now
+
+    def _in_free_space(self, pose):
+        """A goal whose spot is not free on the map (a bad estimate of the leader put a
+        crumb in a wall) moves towards the follower until it is; as it is otherwise."""
+        space, follower = self._free_space, self._follower
+        if space is None or follower is None or space.clear(pose.x, pose.y, SPOT_CLEARANCE):
+            return pose
+        gap = geo.distance(pose, follower)
+        for k in range(1, int(gap / FREE_STEP) + 1):
+            t = k * FREE_STEP / gap
+            x, y = pose.x + t * (follower.x - pose.x), pose.y + t * (follower.y - pose.y)
+            if space.clear(x, y, SPOT_CLEARANCE):
+                return pose._replace(x=x, y=y)
+        return pose
 
     def _cancel(self, nav, reason):
         """Forget the goal; a finished one too, so the next tick's nav state is idle."""
@@ -150,7 +173,44 @@ class FollowerMachine:
             self._stop(inputs.nav, "the leader's tour has ended and the follower caught up "
                        "with it (%.2f m apart)" % gap)
             return
+        if self._give_way(inputs, leader):
+            return
         self._follow(inputs, leader, gap, ended)
+
+    def _give_way(self, inputs, leader):
+        """Back along the follower's own trail while it stands on the leader's way (see
+        give_way.py); True while giving way."""
+        was = self.give_way.active
+        command, events = self.give_way.step(inputs.now, inputs.follower, leader,
+                                             self.tracker.velocity, inputs.rear_clearance)
+        for text in events:
+            self._out.append(Note(text))
+        if command is None:
+            if was:
+                self._out.append(Velocity(0.0, 0.0))
+            return False
+        if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
+            self._cancel(inputs.nav, 'giving way to the leader')
+        if command.linear == 0.0 and command.angular == 0.0:
+            # no room or trail left behind: stand, facing the leader
+            if not self._face(inputs, leader, self.params.face_tolerance):
+                self._out.append(Velocity(0.0, 0.0))
+            return True
+        self._turning = False
+        self._out.append(Velocity(command.linear, command.angular))
+        return True
+
+    def _end_give_way(self, inputs, age):
+        """The marker lost while giving way: go on with the predicted leader for
+        predict_limit, then end the episode; True while still giving way."""
+        if not self.give_way.active:
+            return False
+        if age is not None and age <= self.params.predict_limit and inputs.follower is not None:
+            return self._give_way(inputs, self.tracker.estimate(inputs.now))
+        self._out.append(Note(self.give_way.end(inputs.now, 'marker lost for %.2f s'
+                                                % (age or 0.0))))
+        self._out.append(Velocity(0.0, 0.0))
+        return False
 
     def _face(self, inputs, leader, limit):
         """Turn in place towards the leader when it is more than limit off the camera's
@@ -222,6 +282,8 @@ class FollowerMachine:
         if age is None:
             if inputs.now - self.start_time >= p.startup_grace:
                 self._start_search(inputs, 'no marker seen within %.1f s' % p.startup_grace)
+            return
+        if self._end_give_way(inputs, age):
             return
         if self._turning:
             self._out.append(Velocity(0.0, 0.0))
@@ -343,7 +405,7 @@ class FollowerMachine:
             self._search_again(inputs, 'no marker after rotate&search at room %s'
                                % self.last_room.room)
             return
-        self._via = self._heading_spot(inputs.follower)
+        self._via = self._heading_spot(inputs.follower, inputs.free_space)
         if self._via is not None:
             self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
                         'where the leader was heading, then to room %s'
@@ -355,15 +417,18 @@ class FollowerMachine:
             self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
 
-    def _heading_spot(self, follower):
+    def _heading_spot(self, follower, free_space=None):
         """lookahead beyond where the leader was last seen along its heading (a search that
         starts the way the leader went, so that the way to its room is the leader's way
-        too), once per loss; None when unknown or near."""
+        too), once per loss, or as far as the map leaves free space that way; None when
+        unknown or near."""
         seen, heading = self.last_leader, self.tracker.heading()
         if self._via_used or seen is None or heading is None or follower is None:
             return None
         self._via_used = True
         d = self.params.lookahead
+        if free_space is not None:
+            d = free_space.reach(seen.x, seen.y, heading, d, SPOT_CLEARANCE)
         spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
                           heading)
         near = self.params.following_distance + self.params.goal_displacement
