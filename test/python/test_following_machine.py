@@ -203,6 +203,24 @@ def test_loss_drives_along_the_trail_facing_the_leaders_heading_then_searches():
     assert change.mode == ROTATE_SEARCH and "trail ran out (at its end)" in change.reason
 
 
+def test_a_loss_far_behind_drives_the_trail_a_lookahead_at_a_time():
+    run = Run(lookahead=1.0)
+    _, t = drive(run, 1.0, 6.0)
+    seen = run.machine.trail.end()
+    goals = []
+    for k in range(1, 30):
+        run.follower = Pose2D(min(0.2 * max(k - 16, 0), seen[0] - 0.5), 0.0, 0.0)
+        goals += [g.pose for g in of(run.step(t + 0.1 * k), SendGoal)]
+        if goals and distance(goals[-1], run.follower) < 0.05:
+            run.nav = NAV_SUCCEEDED
+    assert len(goals) >= 3 and goals[0].x == pytest.approx(1.0, abs=0.05)   # not the far end
+    assert all(b.x > a.x for a, b in zip(goals, goals[1:]))   # on as the follower advances
+    assert goals[-1].x == pytest.approx(seen[0] - 0.5, abs=0.05) and goals[-1].yaw == \
+        pytest.approx(0.0, abs=0.1)
+    assert run.machine.mode == ROTATE_SEARCH and 'trail ran out (at its end)' in \
+        run.machine.reason
+
+
 def test_detect_follow_never_runs_on_longer_than_lost_timeout_without_detections():
     run = Run()
     _, t = drive(run, 1.0, 6.0)
@@ -514,6 +532,7 @@ def test_explore_goes_first_where_the_leader_was_heading_then_to_its_room():
     run = Run(lookahead=2.0)
     _, t = drive(run, 1.0, 6.0)                  # east along y = 0, last seen near x = 3
     seen = run.machine.last_leader
+    run.follower = Pose2D(seen.x - 0.5, 0.0, 0.0)  # at the trail's end
     while run.machine.mode == DETECT_FOLLOW:
         t += 0.1
         run.step(t)
@@ -536,3 +555,28 @@ def test_explore_goes_first_where_the_leader_was_heading_then_to_its_room():
     now, out = rotate_full_turn(run, now + 5.0)            # no second heading spot
     assert of(out, ModeChange)[0].mode == EXPLORE and 'heading' not in \
         of(out, ModeChange)[0].reason
+
+
+def test_explore_far_behind_goes_along_the_leaders_trail_before_its_heading_and_room():
+    run = Run(lookahead=1.0)
+    _, t = drive(run, 1.0, 6.0)                  # the follower stays at x = 0, 3 m behind
+    seen = run.machine.last_leader
+    while run.machine.mode == DETECT_FOLLOW:     # move_base never gets it there in time
+        t += 0.1
+        run.step(t)
+    now, out = rotate_full_turn(run, t)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and "along the leader's trail" in change.reason
+    step = of(out, SendGoal)[0].pose
+    assert distance(step, run.follower) == pytest.approx(1.0, abs=0.05)   # not the far end
+    run.follower = Pose2D(1.0, 0.0, 0.0)
+    step = of(run.step(now + 1.0), SendGoal)[0].pose
+    assert step.x == pytest.approx(2.0, abs=0.05)
+    run.follower, run.nav = Pose2D(seen.x - 0.8, 0.0, 0.0), NAV_SUCCEEDED
+    out = run.step(now + 2.0)
+    assert "end of the leader's trail" in of(out, Note)[0].text
+    spot = of(out, SendGoal)[0].pose
+    assert (spot.x, spot.y) == pytest.approx((seen.x + 1.0, 0.0), abs=0.1)  # where it headed
+    run.nav = NAV_SUCCEEDED
+    out = run.step(now + 3.0)
+    assert distance(of(out, SendGoal)[0].pose, Pose2D(3.0, -3.5, 0.0)) == pytest.approx(0.8)

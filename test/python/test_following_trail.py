@@ -81,3 +81,15 @@ def test_a_leader_that_turned_back_past_the_follower_is_not_followed_round_the_l
     corner = corner_trail()
     corner.prune(Pose2D(2.0, 0.0, 0.0))
     assert corner.points[0] == pytest.approx((2.4, 0.0)) and len(corner.points) == 14
+
+
+def test_ahead_steps_along_the_trail_to_where_the_leader_was_last_seen():
+    trail = corner_trail()
+    seen = Pose2D(3.0, 2.0, math.pi / 2)
+    step = trail.ahead(Pose2D(0.0, 0.0, 0.0), seen, lookahead=2.0)
+    assert (step.x, step.y, step.yaw) == pytest.approx((2.0, 0.0, 0.0))   # along, not across
+    turn = trail.ahead(Pose2D(2.5, 0.0, 0.0), seen, lookahead=2.0)
+    assert (turn.x, turn.y) == pytest.approx((3.0, 1.5)) and turn.yaw == pytest.approx(math.pi / 2)
+    end = trail.ahead(Pose2D(3.0, 1.0, math.pi / 2), seen, lookahead=2.0, short=0.5)
+    assert (end.x, end.y, end.yaw) == pytest.approx((3.0, 1.5, math.pi / 2))  # seen's heading
+    assert trail.ahead(Pose2D(3.0, 1.3, 0.0), seen, lookahead=2.0, short=0.5) is None

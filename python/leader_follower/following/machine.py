@@ -6,15 +6,17 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   following distance and standing:
   turn to face the leader. Driving, the leader more than view_limit off the camera's axis
   and near: stop and turn towards it before the marker leaves the image. Marker lost: go
-  on towards the predicted leader for predict_limit, then to the trail's end (where the
-  leader was last seen, facing where it was heading); when the trail runs out, or after
+  on towards the predicted leader for predict_limit, then along the trail, a lookahead at
+  a time, to its end (where the leader was last seen, facing where it was heading); when
+  the trail runs out, or after
   lost_timeout without a detection, rotate_search; a leader lost within
   view_turn_distance with the trail's end at hand is faced (or backed away from, when too
   near to see) and waited for near_wait first.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
-explore: first to lookahead beyond where the leader was last seen along its heading (once
-  per loss), then to the leader's current goal (/leader_goal), while looking; reached,
+explore: first on along the trail (a lookahead at a time) to following_distance short of
+  where the leader was last seen, then lookahead beyond that along its heading (once per
+  loss), then to the leader's current goal (/leader_goal), while looking; reached,
   failed or explore_timeout: rotate_search again.
 stopped: the tour ended and the follower caught up (or searched the last room in vain).
 A fresh detection returns to detect_follow from any mode at once. step() never blocks:
@@ -56,9 +58,11 @@ class FollowerMachine:
         self._search = None           # [start time, turned angle, previous yaw, direction]
         self._last_note = None
         self.end_time = None          # when the tour's end was first seen
-        self._to_trail_end = False    # the lost follower's goal is the trail's end
+        self._to_trail_end = False    # the lost follower drives along the trail to its end
+        self._trail_seen = None       # (where the leader was last seen, how far short) then
         self._via = None              # explore's first goal: where the leader was heading
         self._via_used = False        # that goal was tried since the last detection
+        self._via_along = False       # explore's first goal is a stretch of the trail
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
@@ -252,18 +256,29 @@ class FollowerMachine:
             goal = None
             # near or far: with a face towards every side, a lost leader has mostly gone
             # behind something (a pillar, a door's edge, a corner), so the trail finds it
+            self._trail_seen = None
             if end is not None:
-                seen = geo.Pose2D(end[0], end[1], self.tracker.heading())
-                goal = self.trail.goal(follower, seen, short, math.inf)
-            if goal is not None and geo.distance(goal, follower) > p.trail_reach:
-                goal = goal._replace(yaw=self.tracker.heading())
+                self._trail_seen = geo.Pose2D(end[0], end[1], self.tracker.heading()), short
+                goal = self.trail.ahead(follower, self._trail_seen[0], p.lookahead, short)
+            if goal is not None:
                 self._send(goal, inputs.now, 'marker lost: along the trail to where the '
                            'leader was last seen')
                 self._out.append(Note('marker lost %.2f s ago: driving along the trail to '
-                                      '(%.2f, %.2f), short of where the leader was last seen '
+                                      '(%.2f, %.2f), towards where the leader was last seen '
                                       '(%.2f, %.2f)' % (age, goal.x, goal.y, end[0], end[1])))
                 return
             self.last_goal = None
+        if self.last_goal is not None and self._trail_seen is not None and \
+                inputs.nav != NAV_FAILED:
+            # a lookahead at a time: the next stretch of the trail as the follower advances
+            goal = self.trail.ahead(follower, self._trail_seen[0], p.lookahead,
+                                    self._trail_seen[1])
+            moved = goal is not None and \
+                geo.distance(goal, self.last_goal) >= p.goal_displacement
+            if moved or (goal is not None and inputs.nav != NAV_SUCCEEDED):
+                if moved and inputs.now - self.last_goal_time >= p.min_goal_interval:
+                    self._send(goal, inputs.now, 'marker lost: on along the trail')
+                return
         if self.last_goal is not None and inputs.nav == NAV_ACTIVE and \
                 geo.distance(self.last_goal, follower) > p.trail_reach:
             return
@@ -343,8 +358,14 @@ class FollowerMachine:
             self._search_again(inputs, 'no marker after rotate&search at room %s'
                                % self.last_room.room)
             return
-        self._via = self._heading_spot(inputs.follower)
-        if self._via is not None:
+        self._via, along = self._explore_via(inputs.follower)
+        self._via_along = along
+        if along:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving along the '
+                        "leader's trail to (%.2f, %.2f), then where it was heading, then to "
+                        'room %s' % (how, self._via.x, self._via.y, self.last_room.room))
+            self._send(self._via, inputs.now, "explore along the leader's trail")
+        elif self._via is not None:
             self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
                         'where the leader was heading, then to room %s'
                         % (how, self._via.x, self._via.y, self.last_room.room))
@@ -354,6 +375,20 @@ class FollowerMachine:
                         % (how, self.last_room.room))
             self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _explore_via(self, follower):
+        """Explore's goal before the leader's room: (pose, True) on along the leader's trail
+        to following_distance short of where it was last seen, a lookahead at a time (so
+        that the planner cannot take another way round); (pose, False) then beyond it where
+        the leader was heading; (None, False) when neither is left."""
+        seen = self.last_leader
+        if not self._via_used and seen is not None and follower is not None:
+            seen = seen._replace(yaw=self.tracker.heading())
+            step = self.trail.ahead(follower, seen, self.params.lookahead,
+                                    self.params.following_distance)
+            if step is not None:
+                return step, True
+        return self._heading_spot(follower), False
 
     def _heading_spot(self, follower):
         """lookahead beyond where the leader was last seen along its heading (a search that
@@ -398,7 +433,39 @@ class FollowerMachine:
         room = self.last_room.room
         if self._via is not None and self.last_room == self.explored_room and \
                 inputs.now - self.explore_start <= self.params.explore_timeout:
-            if inputs.nav == NAV_ACTIVE:
+            p = self.params
+            along = self._via_along
+            if along and inputs.nav != NAV_FAILED:
+                step = self.trail.ahead(inputs.follower, self.last_leader._replace(
+                    yaw=self.tracker.heading()), p.lookahead, p.following_distance)
+                moved = step is not None and geo.distance(step, self._via) >= p.goal_displacement
+                if moved and inputs.now - self.last_goal_time >= p.min_goal_interval:
+                    self._via = step
+                    self._send(step, inputs.now, "explore on along the leader's trail")
+                    return
+                if moved or (step is not None and inputs.nav == NAV_ACTIVE):
+                    return
+            if inputs.nav == NAV_ACTIVE and not along:
+                return
+            if along:
+                if inputs.nav == NAV_FAILED:
+                    self._via_used = True     # the trail's way is blocked: on to the room
+                self._via, self._via_along = self._heading_spot(inputs.follower), False
+                if self._via is not None:
+                    self._out.append(Note("explore: at the end of the leader's trail: driving "
+                                          'to (%.2f, %.2f), where it was heading'
+                                          % (self._via.x, self._via.y)))
+                    self._send(self._via, inputs.now, 'explore where the leader was heading')
+                    return
+                how = 'reached' if inputs.nav != NAV_FAILED else 'could not reach'
+                goal = self._explore_goal(inputs.follower)
+                if goal is None:
+                    self._start_search(inputs, "%s the end of the leader's trail, near room %s"
+                                       % (how, room))
+                else:
+                    self._out.append(Note("explore: %s the end of the leader's trail: driving "
+                                          'to room %s' % (how, room)))
+                    self._send(goal, inputs.now, 'explore to room %s' % room)
                 return
             how = 'reached' if inputs.nav == NAV_SUCCEEDED else 'could not reach'
             self._via = None

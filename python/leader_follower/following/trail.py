@@ -8,6 +8,9 @@ leader's path loops back past the follower, the loop is dropped too). A later cr
 `shortcut` of the follower whose way along the trail is more than `detour` times longer than
 the straight line (the leader turned back and passed the follower, e.g. at a U-turn) also
 drops everything before it: the follower turns where it is instead of driving the loop.
+When the marker is lost, `ahead` gives the next goal along the crumbs towards where the leader
+was last seen, never farther than `lookahead`: a far goal lets the planner take another way
+round an obstacle than the leader took.
 """
 import math
 
@@ -96,4 +99,29 @@ class Trail:
             yaw = math.atan2(leader.y - y, leader.x - x)
         else:
             yaw = leader.yaw
+        return Pose2D(x, y, yaw)
+
+    def ahead(self, follower, seen, lookahead, short=0.0):
+        """The next goal along the crumbs towards `seen` (where the leader was last seen,
+        its yaw the heading to face there), `short` of it and at most `lookahead` from the
+        follower along the path: facing along the path on the way, `seen`'s yaw at the
+        end. None when the follower is within `reach` of that end."""
+        path = [(follower.x, follower.y)] + self.points[self._nearest(follower):] + \
+            [(seen.x, seen.y)]
+        lengths = [math.dist(a, b) for a, b in zip(path, path[1:])]
+        left = sum(lengths) - short
+        if left < self.reach:
+            return None
+        target = min(left, lookahead)
+        for (a, b), length in zip(zip(path, path[1:]), lengths):
+            if target <= length and length > 0:
+                t = target / length
+                x, y = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+                yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+                break
+            target -= length
+        else:
+            (x, y), yaw = path[-1], seen.yaw
+        if left <= lookahead + 1e-9:
+            yaw = seen.yaw
         return Pose2D(x, y, yaw)
