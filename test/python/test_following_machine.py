@@ -541,7 +541,7 @@ def test_explore_goes_first_where_the_leader_was_heading_then_to_its_room():
     change = of(out, ModeChange)[0]
     assert change.mode == EXPLORE and 'where the leader was heading' in change.reason
     via = of(out, SendGoal)[0].pose
-    assert (via.x, via.y) == pytest.approx((seen.x + 2.0, 0.0), abs=0.1)
+    assert (via.x, via.y) == pytest.approx((seen.x + 0.8, 0.0), abs=0.1)
     assert not of(run.step(now + 0.1), SendGoal)         # driving there
     run.nav = NAV_FAILED                                  # e.g. that spot is in a wall
     out = run.step(now + 0.2)
@@ -576,7 +576,7 @@ def test_explore_far_behind_goes_along_the_leaders_trail_before_its_heading_and_
     out = run.step(now + 2.0)
     assert "end of the leader's trail" in of(out, Note)[0].text
     spot = of(out, SendGoal)[0].pose
-    assert (spot.x, spot.y) == pytest.approx((seen.x + 1.0, 0.0), abs=0.1)  # where it headed
+    assert (spot.x, spot.y) == pytest.approx((seen.x + 0.8, 0.0), abs=0.1)  # where it headed
     run.nav = NAV_SUCCEEDED
     out = run.step(now + 3.0)
     assert distance(of(out, SendGoal)[0].pose, Pose2D(3.0, -3.5, 0.0)) == pytest.approx(0.8)

@@ -15,8 +15,8 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
 rotate_search: turn in place towards where the leader was heading, up to search_angle
   (time-capped), then explore.
 explore: first on along the trail (a lookahead at a time) to following_distance short of
-  where the leader was last seen, then lookahead beyond that along its heading (once per
-  loss), then to the leader's current goal (/leader_goal), while looking; reached,
+  where the leader was last seen, then following_distance beyond that along its heading
+  (once per loss), then to the leader's current goal (/leader_goal), while looking; reached,
   failed or explore_timeout: rotate_search again.
 stopped: the tour ended and the follower caught up (or searched the last room in vain).
 A fresh detection returns to detect_follow from any mode at once. step() never blocks:
@@ -391,14 +391,15 @@ class FollowerMachine:
         return self._heading_spot(follower), False
 
     def _heading_spot(self, follower):
-        """lookahead beyond where the leader was last seen along its heading (a search that
-        starts the way the leader went, so that the way to its room is the leader's way
-        too), once per loss; None when unknown or near."""
+        """following_distance beyond where the leader was last seen along its heading (a
+        search that starts the way the leader went, so that the way to its room is the
+        leader's way too; no farther: through a door into a corridor, or round a corner, a
+        farther spot lies in the wall ahead), once per loss; None when unknown or near."""
         seen, heading = self.last_leader, self.tracker.heading()
         if self._via_used or seen is None or heading is None or follower is None:
             return None
         self._via_used = True
-        d = self.params.lookahead
+        d = self.params.following_distance
         spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
                           heading)
         near = self.params.following_distance + self.params.goal_displacement
