@@ -580,3 +580,15 @@ def test_explore_far_behind_goes_along_the_leaders_trail_before_its_heading_and_
     run.nav = NAV_SUCCEEDED
     out = run.step(now + 3.0)
     assert distance(of(out, SendGoal)[0].pose, Pose2D(3.0, -3.5, 0.0)) == pytest.approx(0.8)
+
+
+def test_explore_along_the_trail_waits_out_a_tick_without_the_followers_pose():
+    run = Run(lookahead=1.0)
+    _, t = drive(run, 1.0, 6.0)
+    while run.machine.mode == DETECT_FOLLOW:
+        t += 0.1
+        run.step(t)
+    now, _ = rotate_full_turn(run, t)
+    assert run.machine.mode == EXPLORE and run.machine._via_along
+    run.follower = None
+    assert run.step(now + 1.0) == [] and run.machine.mode == EXPLORE

@@ -436,6 +436,8 @@ class FollowerMachine:
                 inputs.now - self.explore_start <= self.params.explore_timeout:
             p = self.params
             along = self._via_along
+            if along and inputs.follower is None:
+                return                        # no pose this tick: the trail waits
             if along and inputs.nav != NAV_FAILED:
                 step = self.trail.ahead(inputs.follower, self.last_leader._replace(
                     yaw=self.tracker.heading()), p.lookahead, p.following_distance)
