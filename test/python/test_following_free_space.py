@@ -38,9 +38,10 @@ def test_explore_first_goal_stops_where_the_free_space_does():
                             following_distance=0.8, stop_distance=0.5)
     machine = FollowerMachine(params, start_time=0.0)
     goal = parse_leader_goal(['east', [5.0, 1.0, 0, 0, 0, 0, 1]])
-    follower, space, out, t = Pose2D(1.0, 1.0, 0.0), corridor(), [], 0.0
-    while t < 2.0:   # the leader seen driving east at 0.2 m/s towards the wall
+    space, out, t = corridor(), [], 0.0
+    while t < 6.0:   # the leader seen driving east at 0.2 m/s towards the wall, followed
         leader = Pose2D(2.0 + 0.2 * t, 1.0, 0.0)
+        follower = Pose2D(leader.x - 0.8, 1.0, 0.0)
         out += machine.step(Inputs(t, follower, leader, t - 0.05, goal, False, NAV_IDLE,
                                    1.0, 1.0, space))
         t += 0.1
@@ -51,7 +52,8 @@ def test_explore_first_goal_stops_where_the_free_space_does():
         t += 0.1
     assert machine.mode == EXPLORE
     sent = [c.pose for c in out if isinstance(c, SendGoal)]
-    assert sent and sent[0].x < 4.0 - 0.25 and sent[0].x > 2.4
+    # 0.8 m beyond the last sighting (x 3.2) would be in the wall at x = 4
+    assert sent and 3.2 < sent[0].x < 4.0 - 0.25
 
 
 def test_a_goal_in_a_wall_moves_towards_the_follower_into_free_space():
