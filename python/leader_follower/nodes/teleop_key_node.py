@@ -27,13 +27,17 @@ class TeleopKeyNode:
     def publish(self, _event=None):
         twist = Twist()
         twist.linear.x, twist.angular.z = self.keys.linear, self.keys.angular
-        self.pub.publish(twist)
+        try:
+            self.pub.publish(twist)
+        except rospy.ROSException:
+            if not rospy.is_shutdown():  # the timer's last tick may race rospy closing the topic
+                raise
 
     def run(self, fd=None):
         fd = sys.stdin.fileno() if fd is None else fd
         saved = termios.tcgetattr(fd)
         print(self.keys.help())
-        rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish, reset=True)
+        timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.publish, reset=True)
         try:
             tty.setraw(fd)
             while not rospy.is_shutdown():
@@ -48,6 +52,7 @@ class TeleopKeyNode:
                     sys.stdout.write(self.keys.status() + '\r\n')
                     self.publish()
         finally:
+            timer.shutdown()
             termios.tcsetattr(fd, termios.TCSADRAIN, saved)
             self.keys.press(' ')
             self.publish()
