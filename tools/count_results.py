@@ -1,11 +1,27 @@
 #!/usr/bin/python3
-"""Counts JUnit test cases under a folder and prints 'N passed, N failed'.
+"""Counts JUnit test cases under a folder and prints 'N passed, N failed', after each failed
+case with the start of its message (what CI's log keeps of a failure).
 
 Exits 1 when any case failed or errored, or when no case ran at all.
 """
 import os
 import sys
 import xml.etree.ElementTree as ElementTree
+
+MESSAGE_CHARS = 400  # of a failure's message shown under its FAILED line
+
+
+def message(problem):
+    """The failure's message on one line, cut at MESSAGE_CHARS: its message attribute, or
+    the exception that ends the traceback in its text."""
+    text = problem.get('message') or ''
+    if not text.strip():
+        lines = (problem.text or '').strip().splitlines()
+        starts = [i for i, line in enumerate(lines)
+                  if line and not line[0].isspace() and not line.startswith('Traceback')]
+        text = '\n'.join(lines[starts[-1]:] if starts else lines)
+    text = ' '.join(text.split())
+    return text[:MESSAGE_CHARS] + (' ...' if len(text) > MESSAGE_CHARS else '')
 
 
 def count(folder):
@@ -23,9 +39,12 @@ def count(folder):
                 continue
             for case in root.iter('testcase'):
                 label = f"{name}: {case.get('classname', '')}.{case.get('name', '')}"
-                if case.find('failure') is not None or case.find('error') is not None:
+                problem = case.find('failure')
+                if problem is None:
+                    problem = case.find('error')
+                if problem is not None:
                     failed += 1
-                    failures.append(label)
+                    failures.append(f'{label}\n    {message(problem)}')
                 elif case.find('skipped') is not None:
                     skipped += 1
                 else:

@@ -71,3 +71,23 @@ def test_a_node_never_up_within_the_startup_timeout_never_started():
     assert watch.update(3.0, '/camera', DOWN) is None
     assert watch.update(3.5, '/camera', DOWN) == \
         'node /camera never started (not up within 3 s)'
+
+
+def test_another_process_or_address_is_a_restart_even_when_busy():
+    watch = NodeWatch(['/a'], startup_timeout=10.0, respawn_grace=2.0)
+    watch.update(0.0, '/a', UP, 'http://h:1/', pid=10)
+    assert watch.update(1.0, '/a', UP, 'http://h:1/', pid=11) is None  # same port, new process
+    assert watch.update(2.0, '/a', BUSY, 'http://h:2/') is None  # registered again, busy
+    assert watch.update(3.0, '/a', UP, 'http://h:2/', pid=12) is None
+    assert watch.update(4.0, '/a', UP, 'http://h:2/', pid=12) is None
+    assert watch.restarts() == {'/a': 2}
+
+
+def test_status_lists_up_down_and_not_yet_seen_nodes():
+    watch = NodeWatch(['/a', '/b', '/c'], startup_timeout=10.0, respawn_grace=2.0)
+    watch.update(0.0, '/a', UP, 'x', pid=1)
+    watch.update(0.0, '/b', UP, 'y', pid=2)
+    watch.update(1.0, '/b', DOWN, 'y')
+    watch.update(1.0, '/c', BUSY, 'z')
+    assert watch.status() == {'up': ['/a'], 'down': ['/b'], 'not_seen': ['/c'],
+                              'restarts': {}}

@@ -64,7 +64,8 @@ class TestFullMission(unittest.TestCase):
         cls.nodes_at_end = set(rosnode.get_node_names())
 
     def test_mission_succeeded(self):
-        self.assertEqual(self.summary['outcome'], 'succeeded', self.summary)
+        why = {key: self.summary[key] for key in ('failed_criteria', 'errors', 'final_distance')}
+        self.assertEqual(self.summary['outcome'], 'succeeded', why)
         rooms = self.summary['rooms']
         self.assertTrue(rooms['all_reached'], rooms)
 

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """rostest node: the run ends with the expected outcome and names its reason. Faults can be
 injected first, each once the sim time is its `at` or later (~faults, a list of dicts):
-  {at: 40, kill: /follower}       SIGKILL (a crash, not a clean shutdown), once the node is
-                                  up and the evaluator has had time to see it up
+  {at: 40, kill: /follower}       SIGKILL (a crash, not a clean shutdown), once the
+                                  evaluator's /evaluation/nodes lists the node up
   {at: 20, pause: 10}             /world/pause for that many s of wall time, then
                                   /world/unpause (pause: 0 leaves the world paused)
   {at: 30, drop_frames: [0.3, 20]}      the camera drops that share of its frames for
@@ -21,7 +21,6 @@ import unittest
 import xmlrpc.client
 
 import rosgraph
-import rosnode
 import rospy
 import rostest
 from std_msgs.msg import String
@@ -31,7 +30,6 @@ from leader_follower.evaluation.bag_reader import read_run, read_summary
 from leader_follower.msg import FollowerMode
 from leader_follower.srv import DropMessages
 
-WATCH_SETTLE = 5.0  # s of wall time the evaluator runs before the kill (it probes each 1 s)
 SERVICE_WAIT = 30.0  # s of wall time
 BAG_WAIT = 60.0     # s of wall time for rosbag to close the bag
 
@@ -64,7 +62,11 @@ class Faults:
     def __init__(self, faults):
         self.faults = sorted(faults, key=lambda f: f['at'])
         self.master = rosgraph.Master('/outcome_check')
-        self.evaluator_seen = None  # wall time: its node watch must have seen the victim up
+        self.watched_up = set()  # the nodes the evaluator's node watch has seen up
+        rospy.Subscriber('/evaluation/nodes', String, self._on_nodes)
+
+    def _on_nodes(self, msg):
+        self.watched_up = set(json.loads(msg.data)['up'])
 
     def run(self):
         for fault in self.faults:
@@ -89,13 +91,10 @@ class Faults:
                 raise ValueError('outcome_check: unknown fault %r' % fault)
 
     def kill(self, victim, kill_at):
-        while not rospy.is_shutdown():
-            nodes = rosnode.get_node_names()
-            if self.evaluator_seen is None and '/evaluator' in nodes:
-                self.evaluator_seen = time.monotonic()
-            if (rospy.get_time() >= kill_at and victim in nodes and self.evaluator_seen
-                    is not None and time.monotonic() - self.evaluator_seen > WATCH_SETTLE):
-                break
+        """Once the evaluator has seen the victim up: a kill it did not see the node alive
+        before would not count as a restart."""
+        while not rospy.is_shutdown() and not (
+                rospy.get_time() >= kill_at and victim in self.watched_up):
             time.sleep(0.1)
         kill_node(self.master, victim)
 

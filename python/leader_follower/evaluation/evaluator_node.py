@@ -53,6 +53,7 @@ class EvaluatorNode:
                                            latch=True)
         self.marker_pub = rospy.Publisher('/evaluation/markers', MarkerArray, queue_size=1,
                                           latch=True)
+        self.nodes_pub = rospy.Publisher('/evaluation/nodes', String, queue_size=1, latch=True)
         leader, follower = config.leader, config.follower
         self._subs = [
             rospy.Subscriber(f'/{leader}/ground_truth', Odometry, self._on_pose,
@@ -78,7 +79,7 @@ class EvaluatorNode:
 
     def _watch(self):
         """Wall-clock watchdogs: watched nodes alive, sim time advancing."""
-        last_sim, since = None, time.monotonic()
+        last_sim, since, published = None, time.monotonic(), None
         while self.exit_status is None and not rospy.is_shutdown():
             time.sleep(WATCH_PERIOD)
             now_wall, now_sim = time.monotonic(), rospy.get_time()
@@ -93,12 +94,16 @@ class EvaluatorNode:
             with self.lock:
                 follower_stopped = self.log.current_mode() == 'stopped'
             for name in self.config.watch_nodes:
-                state, address = probe_node(self._master, name)
+                state, address, pid = probe_node(self._master, name)
                 may_exit = follower_stopped and name == '/' + self.config.follower
-                death = self.nodes.update(now_wall, name, state, address, may_exit)
+                death = self.nodes.update(now_wall, name, state, address, may_exit, pid)
                 if death is not None:
                     self.finish(end_condition.ERROR, now_sim, [death])
                     return
+            status = self.nodes.status()
+            if status != published:
+                self.nodes_pub.publish(String(json.dumps(status)))
+                published = status
 
     @staticmethod
     def _stamp(header):

@@ -17,16 +17,18 @@ class _Transport(xmlrpc.client.Transport):
 
 
 def probe_node(master, name):
-    """(UP, DOWN or BUSY, the node's XML-RPC address or None)."""
+    """(UP, DOWN or BUSY, the node's XML-RPC address or None, its process id or None)."""
     try:
         address = master.lookupNode(name)
     except Exception:  # rosgraph.MasterError (not registered), or the master is gone
-        return DOWN, None
+        return DOWN, None, None
     try:
-        xmlrpc.client.ServerProxy(address, transport=_Transport()).getPid(master.caller_id)
+        answer = xmlrpc.client.ServerProxy(address, transport=_Transport()).getPid(
+            master.caller_id)
     except (ConnectionRefusedError, ConnectionResetError, http.client.RemoteDisconnected,
             xmlrpc.client.ProtocolError):
-        return DOWN, address
+        return DOWN, address, None
     except (socket.timeout, TimeoutError, OSError):
-        return BUSY, address
-    return UP, address
+        return BUSY, address, None
+    pid = answer[2] if isinstance(answer, (list, tuple)) and len(answer) == 3 else None
+    return UP, address, pid if isinstance(pid, int) else None
