@@ -244,7 +244,7 @@ def test_blocked_turn_skips_to_explore_and_blocked_rear_holds_still():
     run.step(3.5)
     assert run.machine.mode == ROTATE_SEARCH
     out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
-                                  turn_clearance=0.2))
+                                  turn_clearance=0.2, rear_clearance=0.1, front_clearance=0.1))
     change = of(out, ModeChange)[0]
     assert change.mode == EXPLORE and 'could not turn in place (an obstacle 0.20 m' in change.reason
     assert Velocity(0.0, 0.0) in out and not [v for v in of(out, Velocity) if v.angular]
@@ -328,17 +328,49 @@ def test_reacquire_during_rotation_stops_turning():
     assert of(out, SendGoal)
 
 
-def test_search_without_leader_goal_searches_again():
-    run = Run()
+def test_search_without_leader_goal_waits_looking_round_for_explore_timeout_at_most():
+    run = Run(explore_timeout=20.0)
     run.step(3.5, goal=None)
-    notes = []
-    for i in range(1, 120):
-        run.follower = Pose2D(0, 0, math.remainder(i * 0.18, 2 * math.pi))
-        out = run.step(3.5 + i * 0.2, goal=None)
-        notes += of(out, Note)
+    now, out = rotate_full_turn(run, 3.5, goal=None)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'no /leader_goal yet' in change.reason
+    assert 'at most explore_timeout 20 s' in change.reason and not of(out, SendGoal)
+    out = run.step(now + 10.0, goal=None)
+    assert run.machine.mode == EXPLORE and of(out, Velocity)[0].angular == pytest.approx(0.3)
+    out = run.step(now + 20.5, goal=None)
+    change = of(out, ModeChange)[0]
+    assert change.mode == ROTATE_SEARCH and 'waited 20 s (explore_timeout)' in change.reason
+    now, out = rotate_full_turn(run, now + 20.5, goal=None)
+    assert run.machine.mode == EXPLORE
+    out = run.step(now + 1.0, goal=KITCHEN)        # a goal at last: explore drives there
+    assert run.machine.mode == EXPLORE
+    assert distance(of(out, SendGoal)[0].pose, Pose2D(3.0, -3.5, 0)) == pytest.approx(0.8)
+
+
+def test_no_room_to_turn_drives_back_for_room_first_then_turns():
+    run = Run()
+    run.step(3.5)
     assert run.machine.mode == ROTATE_SEARCH
-    assert len(notes) == 1 and 'no /leader_goal yet' in notes[0].text
-    assert of(out, Velocity)[0].angular > 0
+    near_wall = dict(turn_clearance=0.2, rear_clearance=0.5, front_clearance=0.05)
+    out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  **near_wall))
+    back = run.machine.params.backoff_speed
+    assert of(out, Velocity) == [Velocity(-back, 0.0)] and run.machine.mode == ROTATE_SEARCH
+    assert 'driving back for room first' in of(out, Note)[0].text
+    out = run.machine.step(Inputs(4.5, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  turn_clearance=0.35, rear_clearance=0.4, front_clearance=0.15))
+    assert of(out, Velocity) == [Velocity(0.0, 0.9)]
+    # a wall behind: forward; then no room after SEARCH_ESCAPE: explore, turned 0 rad
+    run = Run()
+    run.step(3.5)
+    wall_behind = dict(turn_clearance=0.2, rear_clearance=0.02, front_clearance=0.6)
+    out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  **wall_behind))
+    assert of(out, Velocity) == [Velocity(back, 0.0)]
+    out = run.machine.step(Inputs(6.7, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  **wall_behind))
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'could not turn in place' in change.reason
 
 
 def test_robot_that_cannot_turn_still_ends_the_search_on_time():
@@ -360,18 +392,17 @@ def test_a_search_turn_that_does_not_turn_gives_up_after_two_seconds():
     assert t - 3.5 == pytest.approx(2.0, abs=0.15)
 
 
-def test_explore_when_already_near_the_room_searches_there():
-    run = Run()
+def test_explore_when_already_near_the_room_waits_there_then_stops_after_the_tour():
+    run = Run(explore_timeout=20.0)
     run.follower = Pose2D(2.5, -3.0, 0.0)
     run.step(3.5)
-    notes, now = [], 3.5
-    for _ in range(80):
-        now += 0.1
-        run.follower = run.follower._replace(yaw=math.remainder(run.follower.yaw + 0.09, 6.2832))
-        notes += of(run.step(now), Note)
-    assert run.machine.mode == ROTATE_SEARCH
-    assert notes == [Note('no marker after rotate&search at room kitchen: searching again')]
-    now, out = rotate_full_turn(run, now, goal=END)
+    now, out = rotate_full_turn(run, 3.5)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'at room kitchen: waiting here' in change.reason
+    assert not of(out, SendGoal)
+    out = run.step(now + 20.5, goal=END)
+    assert of(out, ModeChange)[0].mode == ROTATE_SEARCH
+    now, out = rotate_full_turn(run, now + 20.5, goal=END)
     assert run.machine.mode == STOPPED and of(out, Exit)
 
 
@@ -555,6 +586,27 @@ def test_explore_goes_first_where_the_leader_was_heading_then_to_its_room():
     now, out = rotate_full_turn(run, now + 5.0)            # no second heading spot
     assert of(out, ModeChange)[0].mode == EXPLORE and 'heading' not in \
         of(out, ModeChange)[0].reason
+
+
+def test_a_leader_lost_as_it_arrives_at_its_goal_is_looked_for_there_not_beyond_it():
+    run = Run(lookahead=2.0)
+    goal = parse_leader_goal(['desk', [3.8, 0.0, 0, 0, 0, 0, 1]])
+    drive_goal = dict(goal=goal)
+    t = 1.0
+    while t < 6.0:                               # east along y = 0 towards its goal
+        run.step(t, Pose2D(2.0 + 0.2 * (t - 1.0), 0.0, 0.0), **drive_goal)
+        t += 0.1
+    seen = run.machine.last_leader
+    run.follower = Pose2D(seen.x - 0.5, 0.0, 0.0)
+    while run.machine.mode == DETECT_FOLLOW:
+        t += 0.1
+        run.step(t, **drive_goal)
+        run.nav = NAV_SUCCEEDED if run.nav == NAV_ACTIVE else run.nav
+    now, out = rotate_full_turn(run, t, **drive_goal)
+    change = of(out, ModeChange)[0]
+    assert change.mode == EXPLORE and 'heading' not in change.reason
+    assert not of(out, SendGoal) or distance(of(out, SendGoal)[0].pose,
+                                             Pose2D(3.8, 0.0, 0.0)) >= 0.8 - 1e-6
 
 
 def test_explore_far_behind_goes_along_the_leaders_trail_before_its_heading_and_room():

@@ -170,7 +170,11 @@ def test_scan_clearance_for_turning_and_backing():
     # The return 0.40 m behind the scanner, from the footprint's rear edge.
     assert clearance.rear_clearance(points) == pytest.approx(
         0.40 - laser_x + waffle.rear_x, abs=1e-6)
+    front_edge = max(x for x, _ in waffle.footprint)
+    assert clearance.front_clearance(points) == pytest.approx(1.0 + laser_x - front_edge,
+                                                              abs=1e-6)
     assert clearance.circumscribed_radius() == pytest.approx(0.2511, abs=1e-4)
     empty = clearance.scan_points([0.05, math.nan], 0.0, 0.1, 0.12, 3.5)
     assert clearance.turn_clearance(empty) == math.inf
     assert clearance.rear_clearance(empty) == math.inf
+    assert clearance.front_clearance(empty) == math.inf

@@ -32,16 +32,26 @@ def turn_clearance(points):
 def rear_clearance(points, footprint=WAFFLE_FOOTPRINT, margin=0.05):
     """Free distance behind the footprint's rear edge, in a corridor as wide as the robot
     plus margin on each side (inf with nothing behind)."""
-    xs = [p[0] for p in footprint]
+    return _clearance(points, footprint, margin, -1.0)
+
+
+def front_clearance(points, footprint=WAFFLE_FOOTPRINT, margin=0.05):
+    """Free distance ahead of the footprint's front edge, in a corridor as wide as the
+    robot plus margin on each side (inf with nothing ahead)."""
+    return _clearance(points, footprint, margin, 1.0)
+
+
+def _clearance(points, footprint, margin, side):
+    edge = max(side * p[0] for p in footprint)
     ys = [p[1] for p in footprint]
-    rear = min(xs)
     if len(points) == 0:
         return math.inf
-    behind = (points[:, 0] < rear) & (points[:, 1] >= min(ys) - margin) & \
+    ahead = side * points[:, 0]
+    inside = (ahead > edge) & (points[:, 1] >= min(ys) - margin) & \
         (points[:, 1] <= max(ys) + margin)
-    if not np.any(behind):
+    if not np.any(inside):
         return math.inf
-    return float(np.min(rear - points[behind, 0]))
+    return float(np.min(ahead[inside] - edge))
 
 
 def circumscribed_radius(footprint=WAFFLE_FOOTPRINT):

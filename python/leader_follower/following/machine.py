@@ -13,11 +13,13 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   view_turn_distance with the trail's end at hand is faced (or backed away from, when too
   near to see) and waited for near_wait first.
 rotate_search: turn in place towards where the leader was heading, up to search_angle
-  (time-capped), then explore.
+  (time-capped); with no room to turn, first back away (or drive forward) for at most
+  SEARCH_ESCAPE; then explore.
 explore: first on along the trail (a lookahead at a time) to following_distance short of
   where the leader was last seen, then following_distance beyond that along its heading
-  (once per loss), then to the leader's current goal (/leader_goal), while looking; reached,
-  failed or explore_timeout: rotate_search again.
+  (once per loss, never past the leader's goal), then to the leader's current goal
+  (/leader_goal), while looking; with nowhere left to go (at the leader's goal, or no goal
+  yet), wait there looking round; reached, failed or explore_timeout: rotate_search again.
 stopped: the tour ended and the follower caught up (or searched the last room in vain).
 A fresh detection returns to detect_follow from any mode at once. step() never blocks:
 time comes in with the inputs, so a unit test drives it with a fake clock.
@@ -40,6 +42,8 @@ SPOT_CLEARANCE = 0.25  # m of free map round a spot the follower chooses itself 
 #                        circumscribed radius): move_base refuses goals in obstacles
 FREE_STEP = 0.05      # m, steps of a goal moved out of an obstacle towards the follower
 SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
+SEARCH_ESCAPE = 3.0   # s (sim) of driving (backoff_speed) to find room to turn in place
+WATCH_SPEED = 0.3     # rad/s: explore waiting where the leader will come looks round this fast
 
 
 class FollowerMachine:
@@ -60,7 +64,10 @@ class FollowerMachine:
         self.explored_room = None     # the leader goal explore is driving to
         self.explore_start = None
         self._failed_at = None        # when explore's goal failed (retried after a pause)
-        self._search = None           # [start time, turned angle, previous yaw, direction]
+        self._search = None           # [start time, turned angle, previous yaw, direction,
+        #                               when the drive to room for turning began, or None]
+        self._escaped = False         # this search has driven to room for turning once
+        self._waiting = False         # explore has nowhere to go: it waits, looking round
         self._last_note = None
         self.end_time = None          # when the tour's end was first seen
         self._to_trail_end = False    # the lost follower drives along the trail to its end
@@ -162,10 +169,11 @@ class FollowerMachine:
         self._to_trail_end, self._last_note, self._via_used = False, None, False
         if self.mode != DETECT_FOLLOW:
             age = detection_age(inputs.detection_stamp, inputs.now)
-            if self.mode == ROTATE_SEARCH:
+            if self.mode == ROTATE_SEARCH or self._waiting:
                 self._out.append(Velocity(0.0, 0.0))
-            else:
+            if self.mode != ROTATE_SEARCH:
                 self._cancel(inputs.nav, 'marker seen again')
+            self._waiting = False
             self._enter(DETECT_FOLLOW, 'marker seen (image %.2f s old) during %s'
                         % (age, self.mode))
             self.trail.points = [self.trail.end()]   # the crumbs before the loss are stale
@@ -378,19 +386,59 @@ class FollowerMachine:
         if seen is not None and inputs.follower is not None:
             direction = viewing.search_direction(inputs.follower, seen, self.tracker.heading())
         yaw = inputs.follower.yaw if inputs.follower is not None else None
-        self._search = [inputs.now, 0.0, yaw, direction]
+        self._search = [inputs.now, 0.0, yaw, direction, None]
+        self._escaped = self._waiting = False
         self._enter(ROTATE_SEARCH, reason)
         if not self._turn_blocked(inputs):
             self._out.append(Velocity(0.0, direction * self.params.search_speed))
+        else:
+            self._rotate(inputs, False, announce=False)
 
-    def _rotate(self, inputs, ended):
+    def _escape_speed(self, inputs):
+        """Speed (m/s) towards more room to turn: back when there is room behind and at
+        least as much as in front, else forward; 0 with room neither way."""
         p = self.params
-        start, turned, previous, direction = self._search
+        rear = math.inf if inputs.rear_clearance is None else inputs.rear_clearance
+        front = math.inf if inputs.front_clearance is None else inputs.front_clearance
+        if rear >= p.min_backoff_clearance and rear >= front:
+            return -p.backoff_speed
+        if front >= p.min_backoff_clearance:
+            return p.backoff_speed
+        return 0.0
+
+    def _escape(self, inputs):
+        """Drive to room for a turn in place, once per search, for at most SEARCH_ESCAPE;
+        True while driving."""
+        search = self._search
+        blocked = self._turn_blocked(inputs)
+        if search[4] is None and blocked and not self._escaped:
+            speed = self._escape_speed(inputs)
+            if speed == 0.0:
+                return False
+            self._escaped, search[4] = True, inputs.now
+            self._out.append(Note('rotate&search: no room to turn in place (an obstacle %.2f m '
+                                  'from the centre): driving %s for room first'
+                                  % (inputs.turn_clearance,
+                                     'back' if speed < 0 else 'forward')))
+        if search[4] is None:
+            return False
+        speed = self._escape_speed(inputs)
+        if blocked and speed != 0.0 and inputs.now - search[4] < SEARCH_ESCAPE:
+            self._out.append(Velocity(speed, 0.0))
+            return True
+        search[0], search[4] = inputs.now, None   # the turn's time starts now
+        return False
+
+    def _rotate(self, inputs, ended, announce=True):
+        p = self.params
+        if self._escape(inputs):
+            return
+        start, turned, previous, direction, _ = self._search
         if inputs.follower is not None:
             if previous is not None:
                 turned += abs(normalize_angle(inputs.follower.yaw - previous))
             previous = inputs.follower.yaw
-        self._search = [start, turned, previous, direction]
+        self._search = [start, turned, previous, direction, None]
         time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
         timed_out = inputs.now - start >= time_limit
         # move_base refuses a turn whose swept footprint is not clear (e.g. in a corner)
@@ -398,6 +446,8 @@ class FollowerMachine:
         blocked = self._turn_blocked(inputs)
         if turned < p.search_angle and not timed_out and not blocked and not stalled:
             self._out.append(Velocity(0.0, direction * p.search_speed))
+            return
+        if not announce:
             return
         self._out.append(Velocity(0.0, 0.0))
         if blocked:
@@ -412,13 +462,14 @@ class FollowerMachine:
                        "room without seeing the marker" % how)
             return
         if self.last_room is None:
-            self._search_again(inputs, 'no marker after rotate&search and no /leader_goal yet')
+            self._wait(inputs, 'no marker after rotate&search (%s) and no /leader_goal yet'
+                       % how)
             return
         goal = self._explore_goal(inputs.follower)
         if goal is None:
             self.searched_last_room = ended
-            self._search_again(inputs, 'no marker after rotate&search at room %s'
-                               % self.last_room.room)
+            self._wait(inputs, 'no marker after rotate&search (%s) at room %s'
+                       % (how, self.last_room.room))
             return
         self._via, along = self._explore_via(inputs.follower, inputs.free_space)
         self._via_along = along
@@ -463,6 +514,10 @@ class FollowerMachine:
             return None
         self._via_used = True
         d = self.params.following_distance
+        if self.last_room is not None:
+            x, y = self.last_room.pose[:2]
+            if math.hypot(x - seen.x, y - seen.y) <= d + self.params.following_distance:
+                return None   # the leader was arriving at its goal: explore goes there
         if free_space is not None:
             d = free_space.reach(seen.x, seen.y, heading, d, SPOT_CLEARANCE)
         spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
@@ -470,12 +525,31 @@ class FollowerMachine:
         near = self.params.following_distance + self.params.goal_displacement
         return spot if geo.distance(follower, spot) > near else None
 
-    def _search_again(self, inputs, why):
-        text = why + ': searching again'
-        if text != self._last_note:
-            self._out.append(Note(text))
-        self._last_note = text
-        self._search = [inputs.now, 0.0, self._search[2], self._search[3]]
+    def _wait(self, inputs, why):
+        """Explore with nowhere left to go: the leader comes to its goal or past where it
+        was seen; wait there, looking round, for at most explore_timeout."""
+        self._enter(EXPLORE, why + ': waiting here, looking round, for at most '
+                    'explore_timeout %.0f s' % self.params.explore_timeout)
+        self._waiting, self._via = True, None
+        self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _watch(self, inputs, ended):
+        """One tick of explore's wait; a new leader goal ends it (explore drives there)."""
+        p = self.params
+        if self.last_room != self.explored_room:
+            self._waiting = False
+            self._out.append(Velocity(0.0, 0.0))
+            self.explored_room = None          # explore below sends the goal of the new room
+            return False
+        if inputs.now - self.explore_start > p.explore_timeout:
+            self._out.append(Velocity(0.0, 0.0))
+            self.searched_last_room = ended     # the tour's last room: watched in vain
+            self._start_search(inputs, 'waited %.0f s (explore_timeout) without seeing the '
+                               'marker' % p.explore_timeout)
+            return True
+        turn = 0.0 if self._turn_blocked(inputs) else self._search[3] * WATCH_SPEED
+        self._out.append(Velocity(0.0, turn))
+        return True
 
     def _explore_goal(self, follower):
         """Short of the leader's goal by following_distance, facing it; when the follower
@@ -496,6 +570,8 @@ class FollowerMachine:
         return None
 
     def _explore(self, inputs, ended):
+        if self._waiting and self._watch(inputs, ended):
+            return
         room = self.last_room.room
         if self._via is not None and self.last_room == self.explored_room and \
                 inputs.now - self.explore_start <= self.params.explore_timeout:

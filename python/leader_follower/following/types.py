@@ -110,6 +110,7 @@ class Inputs:
     turn_clearance: Optional[float] = None  # m, clearance.turn_clearance of the latest scan
     rear_clearance: Optional[float] = None  # m, clearance.rear_clearance of the latest scan
     free_space: object = None               # free_space.FreeSpace of the map, None without
+    front_clearance: Optional[float] = None  # m, clearance.front_clearance of the latest scan
 
 
 SendGoal = namedtuple('SendGoal', 'pose reason')

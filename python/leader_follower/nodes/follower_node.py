@@ -86,7 +86,7 @@ class FollowerNode:
         self.mission_ended = False
         rospy.Subscriber('/leader/mission_state', MissionState,
                          guarded(self.on_mission_state, where))
-        self.turn_clearance = self.rear_clearance = None
+        self.turn_clearance = self.rear_clearance = self.front_clearance = None
         scan_topic = private('scan_topic', '/follower/scan', where)
         if scan_topic:
             self.lockstep.subscribe(scan_topic, LaserScan, guarded(self.on_scan, where),
@@ -152,6 +152,7 @@ class FollowerNode:
                                        scan.range_min, scan.range_max, pose)
         self.turn_clearance = clearance.turn_clearance(points)
         self.rear_clearance = clearance.rear_clearance(points)
+        self.front_clearance = clearance.front_clearance(points)
 
     def on_map(self, grid):
         info = grid.info
@@ -219,7 +220,8 @@ class FollowerNode:
         follower = geo.pose2d_from_transform(*transform_parts(base)) if base else None
         inputs = Inputs(rospy.get_time(), follower, self.leader, self.detection_stamp,
                         self.leader_goal(), self.mission_ended, self.nav_status(),
-                        self.turn_clearance, self.rear_clearance, self.free_space)
+                        self.turn_clearance, self.rear_clearance, self.free_space,
+                        self.front_clearance)
         for command in self.machine.step(inputs):
             self.apply(command)
 
