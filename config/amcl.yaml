@@ -64,6 +64,11 @@ laser_sigma_hit: 0.05
 laser_lambda_short: 0.1
 # Likelihood field: distances to obstacles are computed up to this far, m. amcl default 2.0.
 laser_likelihood_max_dist: 2.0
+# An addition to amcl: unknown map cells (-1) are obstacles to both laser models. Not set
+# here: the node takes world_file's unknown_is_solid (true in every shipped world, whose laser
+# stops at unknown cells, e.g. cluttered_room's furniture), false without a world file (amcl's
+# likelihood field takes unknown cells for free space).
+# laser_unknown_is_obstacle: true
 
 # --- odometry model ---
 # diff (differential drive, sample_motion_model_odometry), the only one here. amcl default diff.

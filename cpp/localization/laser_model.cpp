@@ -23,7 +23,9 @@ LaserModelType laserModelTypeFromName(const std::string& name) {
 }
 
 LaserModel::LaserModel(const OccupancyMap& map, const LaserModelParams& params)
-    : params_(params), map_(map), field_(map, params.likelihood_max_dist) {
+    : params_(params),
+      map_(map),
+      field_(map, params.likelihood_max_dist, params.unknown_is_obstacle) {
   const double denominator = 2.0 * params.sigma_hit * params.sigma_hit;
   hit_likelihood_.resize(field_.data().size());
   for (size_t i = 0; i < hit_likelihood_.size(); ++i) {
@@ -97,8 +99,8 @@ double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double m
 }
 
 double LaserModel::castRay(double x, double y, double angle, double max_range) const {
-  // x, y in the grid frame; steps of a fraction of a cell until an occupied or unknown
-  // cell, the grid's edge or max_range.
+  // x, y in the grid frame; steps of a fraction of a cell until an obstacle, the grid's
+  // edge or max_range.
   const double step = 0.5 * map_.resolution;
   const double c = std::cos(angle), s = std::sin(angle);
   for (double r = 0.0; r < max_range; r += step) {
@@ -106,7 +108,7 @@ double LaserModel::castRay(double x, double y, double angle, double max_range) c
     const int cy = static_cast<int>(std::floor((y + r * s) / map_.resolution));
     if (!map_.inBounds(cx, cy)) return max_range;
     const int8_t cell = map_.at(cx, cy);
-    if (cell < 0 || cell > 50) return r;
+    if (cell > 50 || (params_.unknown_is_obstacle && cell < 0)) return r;
   }
   return max_range;
 }

@@ -43,19 +43,21 @@ void transform1d(std::vector<double>* f, std::vector<int>* v, std::vector<double
   f->swap(*out);
 }
 
-bool occupied(const OccupancyMap& map, int cx, int cy) {
-  return map.data[static_cast<size_t>(cy) * map.width + cx] > 50;
+bool occupied(const OccupancyMap& map, int cx, int cy, bool unknown_is_obstacle) {
+  const int8_t cell = map.data[static_cast<size_t>(cy) * map.width + cx];
+  return cell > 50 || (unknown_is_obstacle && cell < 0);
 }
 
 // An occupied cell next to (8-neighbourhood) a cell that is not occupied: where a beam can
 // end. Cells off the grid count as occupied, so a solid region's edge at the map's border is
 // no surface.
-bool isSurface(const OccupancyMap& map, int cx, int cy) {
-  if (!occupied(map, cx, cy)) return false;
+bool isSurface(const OccupancyMap& map, int cx, int cy, bool unknown_is_obstacle) {
+  if (!occupied(map, cx, cy, unknown_is_obstacle)) return false;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       const int nx = cx + dx, ny = cy + dy;
-      if (nx >= 0 && ny >= 0 && nx < map.width && ny < map.height && !occupied(map, nx, ny))
+      if (nx >= 0 && ny >= 0 && nx < map.width && ny < map.height &&
+          !occupied(map, nx, ny, unknown_is_obstacle))
         return true;
     }
   return false;
@@ -63,7 +65,7 @@ bool isSurface(const OccupancyMap& map, int cx, int cy) {
 
 }  // namespace
 
-DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
+DistanceField::DistanceField(const OccupancyMap& map, double max_distance, bool unknown_is_obstacle)
     : width_(map.width), height_(map.height), max_distance_(max_distance), frame_(map) {
   frame_.data.clear();
   // Beyond any squared distance on the grid and beyond max_distance (in cells), small enough
@@ -73,7 +75,8 @@ DistanceField::DistanceField(const OccupancyMap& map, double max_distance)
   std::vector<double> grid(static_cast<size_t>(width_) * height_, far);
   for (int cy = 0; cy < height_; ++cy)
     for (int cx = 0; cx < width_; ++cx)
-      if (isSurface(map, cx, cy)) grid[static_cast<size_t>(cy) * width_ + cx] = 0.0;
+      if (isSurface(map, cx, cy, unknown_is_obstacle))
+        grid[static_cast<size_t>(cy) * width_ + cx] = 0.0;
   const int longest = std::max(width_, height_);
   std::vector<double> line, out;
   std::vector<double> z(longest + 1);

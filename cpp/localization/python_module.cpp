@@ -56,6 +56,8 @@ loc::AmclParams paramsFromKwargs(const py::kwargs& kwargs) {
       *numbers.at(key) = item.second.cast<double>();
     } else if (integers.count(key)) {
       *integers.at(key) = item.second.cast<int>();
+    } else if (key == "laser_unknown_is_obstacle") {
+      p.laser.unknown_is_obstacle = item.second.cast<bool>();
     } else if (key == "laser_model_type") {
       p.laser.type = loc::laserModelTypeFromName(item.second.cast<std::string>());
     } else if (key == "odom_model_type") {
@@ -85,14 +87,15 @@ PYBIND11_MODULE(_localization, m) {
         py::arg("kld_z"));
   m.def(
       "distance_field",
-      [](const std::string& map_yaml, double max_distance) {
-        const loc::DistanceField field(lf::loadOccupancyMap(map_yaml), max_distance);
+      [](const std::string& map_yaml, double max_distance, bool unknown_is_obstacle) {
+        const loc::DistanceField field(lf::loadOccupancyMap(map_yaml), max_distance,
+                                       unknown_is_obstacle);
         py::array_t<float> out({field.height(), field.width()});
         std::copy(field.data().begin(), field.data().end(), out.mutable_data());
         return out;
       },
-      py::arg("map_yaml"), py::arg("max_distance"),
-      "distance (m) from each cell to the nearest occupied one, rows from the map origin");
+      py::arg("map_yaml"), py::arg("max_distance"), py::arg("unknown_is_obstacle") = false,
+      "distance (m) from each cell to the nearest obstacle surface, rows from the map origin");
 
   py::class_<loc::Amcl>(m, "Amcl")
       .def(py::init([](const std::string& map_yaml, uint64_t seed, const py::kwargs& kwargs) {

@@ -32,11 +32,12 @@ class Reader {
     if (raw.getType() != XmlRpc::XmlRpcValue::TypeInt) fail(key, raw, "must be an integer");
     *value = static_cast<int>(raw);
   }
-  void flag(const std::string& key, bool* value) {
+  bool flag(const std::string& key, bool* value) {
     XmlRpc::XmlRpcValue raw;
-    if (!pnh_.getParam(key, raw)) return;
+    if (!pnh_.getParam(key, raw)) return false;
     if (raw.getType() != XmlRpc::XmlRpcValue::TypeBoolean) fail(key, raw, "must be true or false");
     *value = static_cast<bool>(raw);
+    return true;
   }
   void text(const std::string& key, std::string* value) {
     XmlRpc::XmlRpcValue raw;
@@ -93,6 +94,8 @@ AmclNodeParams readAmclParams(const ros::NodeHandle& nh, const ros::NodeHandle& 
   r.number("laser_sigma_hit", &f.laser.sigma_hit);
   r.number("laser_lambda_short", &f.laser.lambda_short);
   r.number("laser_likelihood_max_dist", &f.laser.likelihood_max_dist);
+  const bool has_unknown_is_obstacle =
+      r.flag("laser_unknown_is_obstacle", &f.laser.unknown_is_obstacle);
   std::string odom_model = "diff";
   r.text("odom_model_type", &odom_model);
   if (odom_model != "diff")
@@ -123,10 +126,14 @@ AmclNodeParams readAmclParams(const ros::NodeHandle& nh, const ros::NodeHandle& 
   p.world_robot = stripSlash(nh.getNamespace());
   r.text("world_robot", &p.world_robot);
 
-  // The initial pose: amcl's parameters, else the robot's start in the world file.
+  // The initial pose: amcl's parameters, else the robot's start in the world file; unknown
+  // cells are obstacles when the parameter says so, else when the world file's laser stops at
+  // them.
   const bool has_x = r.number("initial_pose_x", &f.initial_pose.x);
   const bool has_y = r.number("initial_pose_y", &f.initial_pose.y);
   const bool has_a = r.number("initial_pose_a", &f.initial_pose.theta);
+  if (!p.world_file.empty() && !has_unknown_is_obstacle)
+    f.laser.unknown_is_obstacle = world::parseWorldFile(p.world_file).unknown_is_solid;
   if (!(has_x || has_y || has_a) && !p.world_file.empty()) {
     const world::WorldConfig world = world::parseWorldFile(p.world_file);
     bool found = false;

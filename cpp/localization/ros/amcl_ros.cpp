@@ -49,12 +49,15 @@ AmclRos::AmclRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   nomotion_srv_ = nh_.advertiseService("request_nomotion_update", &AmclRos::onNoMotionUpdate, this);
   lockstep_ = std::make_unique<LockstepParticipant>(nh_, pnh_.getNamespace(),
                                                     std::vector<ros::Subscriber>{scan_sub_});
-  ROS_INFO("amcl: %s -> %s -> %s, %d-%d particles, initial pose (%.3f, %.3f, %.3f)%s",
-           params_.global_frame_id.c_str(), params_.odom_frame_id.c_str(),
-           params_.base_frame_id.c_str(), params_.filter.filter.min_particles,
-           params_.filter.filter.max_particles, params_.filter.initial_pose.x,
-           params_.filter.initial_pose.y, params_.filter.initial_pose.theta,
-           params_.world_file.empty() ? "" : (" from " + params_.world_file).c_str());
+  ROS_INFO(
+      "amcl: %s -> %s -> %s, %d-%d particles, initial pose (%.3f, %.3f, %.3f)%s, "
+      "unknown cells are %s",
+      params_.global_frame_id.c_str(), params_.odom_frame_id.c_str(), params_.base_frame_id.c_str(),
+      params_.filter.filter.min_particles, params_.filter.filter.max_particles,
+      params_.filter.initial_pose.x, params_.filter.initial_pose.y,
+      params_.filter.initial_pose.theta,
+      params_.world_file.empty() ? "" : (" from " + params_.world_file).c_str(),
+      params_.filter.laser.unknown_is_obstacle ? "obstacles" : "free space");
 }
 
 void AmclRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {

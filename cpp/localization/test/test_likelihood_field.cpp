@@ -18,7 +18,7 @@ TEST(DistanceField, EuclideanDistanceToTheNearestOccupiedCellCapped) {
   map.data.assign(40 * 30, OccupancyMap::kFree);
   map.data[10 * 40 + 5] = OccupancyMap::kOccupied;
   map.data[25 * 40 + 30] = OccupancyMap::kOccupied;
-  map.data[0] = OccupancyMap::kUnknown;  // unknown is not an obstacle
+  map.data[0] = OccupancyMap::kUnknown;  // unknown is not an obstacle by default
   const loc::DistanceField field(map, 1.5);
   for (int cy = 0; cy < 30; ++cy)
     for (int cx = 0; cx < 40; ++cx) {
@@ -81,6 +81,60 @@ TEST(LaserModel, EndPointsSunkIntoASolidWallAreMisses) {
   model.weigh(scan, Pose2D(), &particles);
   EXPECT_GT(particles[0].weight, 1.5 * particles[1].weight);  // ~1.75; 1 or less if hits
   EXPECT_GT(particles[0].weight, 2.0 * particles[2].weight);
+}
+
+TEST(DistanceField, UnknownCellsAreObstaclesOnlyWhenAskedTo) {
+  OccupancyMap map;
+  map.width = 30;
+  map.height = 20;
+  map.resolution = 0.1;
+  map.data.assign(30 * 20, OccupancyMap::kFree);
+  for (int cy = 8; cy < 12; ++cy)
+    for (int cx = 10; cx < 14; ++cx) map.data[cy * 30 + cx] = OccupancyMap::kUnknown;
+  const loc::DistanceField free_space(map, 1.0, false);
+  for (float d : free_space.data()) EXPECT_FLOAT_EQ(d, 1.0f);
+  const loc::DistanceField obstacle(map, 1.0, true);
+  EXPECT_FLOAT_EQ(obstacle.atCell(10, 9), 0.0f);   // the block's edge
+  EXPECT_NEAR(obstacle.atCell(7, 9), 0.3, 1e-5);   // 3 cells off it
+  EXPECT_NEAR(obstacle.atCell(11, 9), 0.1, 1e-5);  // inside: 1 cell from the edge
+}
+
+// Furniture drawn as unknown cells in a world whose laser stops at them (unknown_is_solid):
+// with unknown_is_obstacle the beams that hit it are hits, the true pose is the best one and
+// outweighs itself under a model that takes those cells for free space.
+TEST(LaserModel, UnknownFurnitureCountsWhenUnknownIsAnObstacle) {
+  OccupancyMap map = loc::test::roomMap();
+  for (int cy = 0; cy < map.height; ++cy)
+    for (int cx = 0; cx < map.width; ++cx) {
+      double x = 0.0, y = 0.0;
+      map.cellToWorld(cx, cy, &x, &y);
+      if ((x > 1.5 && x < 2.5 && y > -0.5 && y < 2.5) || (x > 0.0 && x < 0.6 && y > 2.0))
+        map.data[static_cast<size_t>(cy) * map.width + cx] = OccupancyMap::kUnknown;
+    }
+  const Pose2D truth{1.0, 1.0, 0.2};
+  const loc::LaserScan scan = loc::test::castScan(map, truth, 360, 3.5, true);
+  for (loc::LaserModelType type :
+       {loc::LaserModelType::kLikelihoodField, loc::LaserModelType::kBeam}) {
+    double truth_weight[2] = {0.0, 0.0};
+    for (bool unknown_is_obstacle : {false, true}) {
+      loc::LaserModelParams params;
+      params.type = type;
+      params.max_beams = 60;
+      params.sigma_hit = 0.05;
+      params.z_hit = 0.5;
+      params.z_rand = 0.5;
+      params.unknown_is_obstacle = unknown_is_obstacle;
+      const loc::LaserModel model(map, params);
+      loc::ParticleSet particles = {
+          {truth, 1.0}, {{1.15, 1.0, 0.2}, 1.0}, {{1.0, 0.85, 0.2}, 1.0}, {{1.0, 1.0, 0.3}, 1.0}};
+      model.weigh(scan, Pose2D(), &particles);
+      truth_weight[unknown_is_obstacle] = particles[0].weight;
+      if (!unknown_is_obstacle) continue;
+      for (size_t i = 1; i < particles.size(); ++i)
+        EXPECT_GT(particles[0].weight, 1.2 * particles[i].weight) << "particle " << i;
+    }
+    EXPECT_GT(truth_weight[1], 1.5 * truth_weight[0]) << static_cast<int>(type);
+  }
 }
 
 TEST(LaserModel, TrueScanWeighsMoreThanOffsetPoses) {

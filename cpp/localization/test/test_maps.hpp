@@ -39,9 +39,10 @@ inline OccupancyMap roomMap() {
 }
 
 // A scan of `beams` beams over the full circle from a laser at pose, ranges cast in the map
-// (steps of 1 cm), max_range where nothing is hit.
+// (steps of 1 cm) to the first occupied cell (or unknown one, with unknown_is_solid),
+// max_range where nothing is hit.
 inline LaserScan castScan(const OccupancyMap& map, const Pose2D& laser, int beams,
-                          double max_range = 3.5) {
+                          double max_range = 3.5, bool unknown_is_solid = false) {
   LaserScan scan;
   scan.angle_min = 0.0;
   scan.angle_increment = 2.0 * M_PI / beams;
@@ -53,7 +54,8 @@ inline LaserScan castScan(const OccupancyMap& map, const Pose2D& laser, int beam
     for (double r = 0.0; r < max_range; r += 0.01) {
       int cx = 0, cy = 0;
       if (!map.worldToCell(laser.x + r * std::cos(a), laser.y + r * std::sin(a), &cx, &cy)) break;
-      if (map.at(cx, cy) == OccupancyMap::kOccupied) {
+      const int8_t cell = map.at(cx, cy);
+      if (cell == OccupancyMap::kOccupied || (unknown_is_solid && cell == OccupancyMap::kUnknown)) {
         range = r;
         break;
       }

@@ -30,6 +30,10 @@ struct LaserModelParams {
   double sigma_hit = 0.2;            // m
   double lambda_short = 0.1;         // 1/m
   double likelihood_max_dist = 2.0;  // m
+  // An addition to amcl: unknown map cells are obstacles, to both models (for a world whose
+  // laser stops at them). false: the likelihood field takes them for free space and the beam
+  // model passes through them.
+  bool unknown_is_obstacle = false;
 };
 
 // One scan, in the laser's frame: beam i at angle_min + i * angle_increment.

@@ -13,9 +13,11 @@ namespace localization {
 // every occupied cell, as amcl has it; inside a solid block the distance grows again, so that
 // a beam end point deep inside one is no hit (a map whose blocks are filled would otherwise
 // let the estimate slide towards every wall, its beams' ends sinking into it unpenalised).
+// Unknown cells are obstacles when unknown_is_obstacle is true (a world whose laser stops at
+// them), free space otherwise (amcl's likelihood field).
 class DistanceField {
  public:
-  DistanceField(const OccupancyMap& map, double max_distance);
+  DistanceField(const OccupancyMap& map, double max_distance, bool unknown_is_obstacle = false);
 
   int width() const { return width_; }
   int height() const { return height_; }
