@@ -19,6 +19,12 @@ update_min_d: 0.1
 update_min_a: 0.1
 # Filter updates between resamplings. amcl default 2.
 resample_interval: 1
+# Resample only when the weights have become uneven (effective particle count 1 / sum w^2
+# below half the particles); otherwise the weights carry on to the next update. Where the
+# laser fixes nothing along the way (a long corridor, an open hall) resampling a nearly flat
+# distribution only makes the estimate and the learnt odometry scale wander. amcl default
+# false.
+selective_resampling: true
 # Decay rates of the slow and fast averages of the measurement likelihood; random particles
 # are added when the fast one drops below the slow one (augmented MCL; e.g. 0.001 and 0.1).
 # 0 and 0: off (amcl default). A kidnapped robot is found with global_localization.
@@ -57,9 +63,9 @@ laser_z_hit: 0.5
 laser_z_rand: 0.5
 laser_z_short: 0.05
 laser_z_max: 0.05
-# Standard deviation of the hit part, m (LDS-01 noise 0.01 m plus the map's 0.05 m cells).
-# amcl default 0.2.
-laser_sigma_hit: 0.05
+# Standard deviation of the hit part, m (LDS-01 noise 0.01 m, the map's 0.05 m cells, the
+# distance looked up at the end point's cell). amcl default 0.2.
+laser_sigma_hit: 0.08
 # Beam model: rate of the short part, 1/m. amcl default 0.1.
 laser_lambda_short: 0.1
 # Likelihood field: distances to obstacles are computed up to this far, m. amcl default 2.0.
@@ -75,11 +81,13 @@ laser_likelihood_max_dist: 2.0
 odom_model_type: diff
 # Noise of the motion model (variances per unit squared): alpha1 rotation from rotation,
 # alpha2 rotation from translation, alpha3 translation from translation, alpha4 translation
-# from rotation. amcl defaults 0.2 each.
-odom_alpha1: 0.02
-odom_alpha2: 0.02
-odom_alpha3: 0.02
-odom_alpha4: 0.02
+# from rotation. Small here: the simulated Waffle's odometry errs by its scale factors (which
+# odom_scale_sd_* below model), not from one update to the next; sqrt(0.001) is 3 % of each
+# turn, sqrt(0.0005) 2 % of each step. amcl defaults 0.2 each.
+odom_alpha1: 0.001
+odom_alpha2: 0.001
+odom_alpha3: 0.0005
+odom_alpha4: 0.0005
 # An addition to amcl (absent from its files, so they load as before; 0 and 0 is amcl's
 # model): standard deviations of the systematic odometry scale errors, translation and
 # rotation, that each particle draws a guess of and the filter learns from the scans

@@ -82,7 +82,10 @@ bool Amcl::processScan(const LaserScan& scan, const Pose2D& odom, const Pose2D& 
   last_odom_ = odom;
   force_update_ = false;
   filter_.normalize(laser_model_.weigh(scan, laser_pose, filter_.mutableParticles()));
-  if (++resample_count_ % params_.resample_interval == 0) filter_.resample();
+  if (++resample_count_ % params_.resample_interval == 0 &&
+      (!params_.selective_resampling ||
+       filter_.effectiveSampleSize() < 0.5 * filter_.particles().size()))
+    filter_.resample();
   estimate_ = filter_.estimate();
   estimate_odom_ = odom;
   has_estimate_ = true;

@@ -168,6 +168,15 @@ void ParticleFilter::resample() {
   if (w_diff > 0.0) w_slow_ = w_fast_ = 0.0;  // as amcl: start the averages again
 }
 
+double ParticleFilter::effectiveSampleSize() const {
+  double sum = 0.0, sum_sq = 0.0;
+  for (const Particle& p : particles_) {
+    sum += p.weight;
+    sum_sq += p.weight * p.weight;
+  }
+  return sum_sq > 0.0 ? sum * sum / sum_sq : 0.0;
+}
+
 PoseEstimate ParticleFilter::estimate() const {
   // Clusters: connected groups of occupied bins (26-neighbourhood, yaw wrapping).
   std::unordered_map<PoseBin, int, BinHash> bin_index;

@@ -56,6 +56,8 @@ loc::AmclParams paramsFromKwargs(const py::kwargs& kwargs) {
       *numbers.at(key) = item.second.cast<double>();
     } else if (integers.count(key)) {
       *integers.at(key) = item.second.cast<int>();
+    } else if (key == "selective_resampling") {
+      p.selective_resampling = item.second.cast<bool>();
     } else if (key == "laser_unknown_is_obstacle") {
       p.laser.unknown_is_obstacle = item.second.cast<bool>();
     } else if (key == "laser_model_type") {

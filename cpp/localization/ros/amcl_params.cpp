@@ -76,6 +76,7 @@ AmclNodeParams readAmclParams(const ros::NodeHandle& nh, const ros::NodeHandle& 
   r.number("update_min_d", &f.update_min_d);
   r.number("update_min_a", &f.update_min_a);
   r.integer("resample_interval", &f.resample_interval);
+  r.flag("selective_resampling", &f.selective_resampling);
   std::string laser_model = "likelihood_field";
   r.text("laser_model_type", &laser_model);
   try {

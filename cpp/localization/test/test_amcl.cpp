@@ -130,6 +130,36 @@ TEST(Amcl, UpdatesOnlyAfterMotionOrANoMotionRequest) {
   EXPECT_TRUE(amcl.processScan(scan, {0.11, 0.0, -0.21}, {}));
 }
 
+// A scan of nothing in range weighs every particle alike: selective resampling keeps the set
+// (and its weights) as it is, plain resampling redraws it, down to KLD's count.
+TEST(Amcl, SelectiveResamplingKeepsASetOfEvenWeights) {
+  const OccupancyMap map = loc::test::roomMap();
+  const Pose2D start{0.5, -1.0, 0.0};
+  loc::LaserScan nothing = loc::test::castScan(map, start, 360);
+  for (float& range : nothing.ranges) range = static_cast<float>(nothing.range_max);
+  const loc::LaserScan walls = loc::test::castScan(map, start, 360);
+  for (bool selective : {false, true}) {
+    loc::AmclParams params = trackingParams(start);
+    params.selective_resampling = selective;
+    loc::Amcl amcl(params, map, 5);
+    const loc::ParticleSet before = amcl.filter().particles();
+    ASSERT_TRUE(amcl.processScan(nothing, {}, {}));
+    if (selective) {
+      EXPECT_NEAR(amcl.filter().effectiveSampleSize(), static_cast<double>(before.size()), 1e-6);
+      ASSERT_EQ(amcl.filter().particles().size(), before.size());
+      for (size_t i = 0; i < before.size(); ++i)
+        ASSERT_EQ(amcl.filter().particles()[i].pose.x, before[i].pose.x) << i;
+      // Walls in sight make the weights uneven, more so with each scan (they carry on): then
+      // it resamples, to fewer particles.
+      for (int scan = 0; scan < 5 && amcl.filter().particles().size() == before.size(); ++scan) {
+        amcl.requestNoMotionUpdate();
+        ASSERT_TRUE(amcl.processScan(walls, {}, {}));
+      }
+    }
+    EXPECT_LT(amcl.filter().particles().size(), before.size()) << selective;
+  }
+}
+
 // Whether global localization finds the robot within 150 scans, with the filter seeded so.
 bool globalLocalizationFinds(uint64_t seed) {
   const OccupancyMap map = loc::test::roomMap();

@@ -56,7 +56,9 @@ TEST(ParticleFilter, LowVarianceResamplingFollowsTheWeights) {
   set.resize(4);
   const double weights[4] = {0.1, 0.0, 0.6, 0.3};
   for (int i = 0; i < 4; ++i) set[i] = {{static_cast<double>(i), 0.0, 0.0}, weights[i]};
+  EXPECT_NEAR(filter.effectiveSampleSize(), 1.0 / (0.01 + 0.36 + 0.09), 1e-9);
   filter.resample();
+  EXPECT_NEAR(filter.effectiveSampleSize(), 1000.0, 1e-6);
   int counts[4] = {0, 0, 0, 0};
   for (const auto& p : filter.particles()) ++counts[static_cast<int>(std::lround(p.pose.x))];
   // The low-variance sampler gives each particle floor or ceil of weight * M copies.

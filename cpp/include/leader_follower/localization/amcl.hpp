@@ -20,6 +20,9 @@ struct AmclParams {
   double update_min_d = 0.2;         // m of odometry translation (along x or y) between updates
   double update_min_a = M_PI / 6.0;  // rad of odometry rotation between updates
   int resample_interval = 2;         // filter updates between resamplings
+  // amcl's selective_resampling: resample only when the effective particle count
+  // 1 / sum w^2 is below half the particles (else the weights carry on to the next update).
+  bool selective_resampling = false;
   Pose2D initial_pose;
   std::array<double, 9> initial_cov{0.25, 0, 0, 0, 0.25, 0, 0, 0, (M_PI / 12) * (M_PI / 12)};
 };
@@ -30,7 +33,8 @@ void checkAmclParams(const AmclParams& params);
 // amcl's laser-driven cycle: each scan arrives with the odometry pose at its time; the
 // filter moves and weighs its particles when the odometry moved by update_min_d or
 // update_min_a since the last update (or on the first scan, after a new initial pose or a
-// no-motion request), and resamples every resample_interval updates.
+// no-motion request), and resamples every resample_interval updates (with
+// selective_resampling, only those where the weights have become uneven).
 class Amcl {
  public:
   Amcl(const AmclParams& params, const OccupancyMap& map, uint64_t seed = 0);

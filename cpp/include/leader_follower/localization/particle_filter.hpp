@@ -69,6 +69,9 @@ class ParticleFilter {
   // random order until KLD-sampling's count for the bins filled so far is reached; each one
   // is replaced by a random pose with probability max(0, 1 - w_fast / w_slow).
   void resample();
+  // 1 / sum of the squared weights (weights normalised): the particle count a set of equal
+  // weights would need to carry as much information.
+  double effectiveSampleSize() const;
   PoseEstimate estimate() const;
 
  private:
