@@ -180,8 +180,8 @@ def main(argv=None):
     print('command: /usr/bin/python3 tools/replay_amcl.py ' + ' '.join(sys.argv[1:]))
     print('machine: %s, %s, %d CPUs, Python %s, commit %s' % (
         platform.node(), cpu_model(), os.cpu_count(), platform.python_version(), commit(REPO)))
-    print('%5s %-9s %6s  %-22s  %-16s' % ('seed', 'robot', 'scans', 'position m med/p95/max',
-                                           'yaw deg med/p95/max'))
+    print('%5s %-9s %6s  %-22s  %-16s' % (
+        'seed', 'robot', 'scans', 'position m med/p95/max', 'yaw deg med/p95/max'))
     series = []
     worst = {}
     for seed in args.seeds:
