@@ -91,10 +91,11 @@ odom_alpha4: 0.0005
 # An addition to amcl (absent from its files, so they load as before; 0 and 0 is amcl's
 # model): standard deviations of the systematic odometry scale errors, translation and
 # rotation, that each particle draws a guess of and the filter learns from the scans
-# (docs/localization.md, "Odometry scale"). Here the drift levels the simulated Waffle is
-# given (config/worlds/README.md, "Noise"). Default 0 and 0.
+# (docs/localization.md, "Odometry scale"). Here the simulated Waffle's drift levels
+# (config/worlds/README.md, "Noise": 0.01 and 0.02), the rotation's widened by half so that
+# a robot 2-3 standard deviations out still has particles near its true scale. Default 0 and 0.
 odom_scale_sd_trans: 0.01
-odom_scale_sd_rot: 0.02
+odom_scale_sd_rot: 0.03
 
 # --- frames ---
 # Set per robot by localization.launch: odom_frame_id <robot>_tf/odom, base_frame_id
