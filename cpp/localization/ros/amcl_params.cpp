@@ -133,13 +133,12 @@ AmclNodeParams readAmclParams(const ros::NodeHandle& nh, const ros::NodeHandle& 
   const bool has_x = r.number("initial_pose_x", &f.initial_pose.x);
   const bool has_y = r.number("initial_pose_y", &f.initial_pose.y);
   const bool has_a = r.number("initial_pose_a", &f.initial_pose.theta);
-  if (!p.world_file.empty() && !has_unknown_is_obstacle)
-    f.laser.unknown_is_obstacle = world::parseWorldFile(p.world_file).unknown_is_solid;
-  if (!(has_x || has_y || has_a) && !p.world_file.empty()) {
+  if (!p.world_file.empty()) {
     const world::WorldConfig world = world::parseWorldFile(p.world_file);
-    bool found = false;
+    if (!has_unknown_is_obstacle) f.laser.unknown_is_obstacle = world.unknown_is_solid;
+    bool found = has_x || has_y || has_a;
     for (const world::RobotConfig& robot : world.robots)
-      if (robot.name == p.world_robot) {
+      if (!(has_x || has_y || has_a) && robot.name == p.world_robot) {
         f.initial_pose = robot.start;
         found = true;
       }
