@@ -83,11 +83,14 @@ odom_model_type: diff
 # alpha2 rotation from translation, alpha3 translation from translation, alpha4 translation
 # from rotation. Small here: the simulated Waffle's odometry errs by its scale factors (which
 # odom_scale_sd_* below model), not from one update to the next; sqrt(0.001) is 3 % of each
-# turn, sqrt(0.0005) 2 % of each step. amcl defaults 0.2 each.
+# turn, sqrt(0.0005) 2 % of each step. alpha4 is larger so that a robot turning in place
+# still spreads its particles' positions, as global localization needs to close in on the
+# robot (7 mm per 0.1 rad; at 0.0005 localization_kidnapped.test ended 0.25 m off).
+# amcl defaults 0.2 each.
 odom_alpha1: 0.001
 odom_alpha2: 0.001
 odom_alpha3: 0.0005
-odom_alpha4: 0.0005
+odom_alpha4: 0.005
 # An addition to amcl (absent from its files, so they load as before; 0 and 0 is amcl's
 # model): standard deviations of the systematic odometry scale errors, translation and
 # rotation, that each particle draws a guess of and the filter learns from the scans
