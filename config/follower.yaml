@@ -49,10 +49,16 @@ give_way_lateral: 0.7        #   fast, the follower within this of the leader's 
 give_way_stuck_time: 5.0     #   the leader, with a goal farther than give_way_goal_far, has
 give_way_stuck_motion: 0.3   #   moved less than give_way_stuck_motion for this long (its
 give_way_goal_far: 1.0       #   move_base finds no way past the follower)
-give_way_speed: 0.15         # (m/s) backing along the own trail (rear clearance checked)
+give_way_speed: 0.15         # (m/s) backing along the own trail, or aside with none yet
+                             #   (rear clearance checked)
 give_way_max_back: 3.0       # at most this far back per episode, then stand facing the leader
 give_way_hold: 1.5           # the leader off the way this long ends the episode
 give_way_timeout: 30.0       # an episode's limit, and the pause before the next one
+give_way_margin: 0.3         # during an episode the leader is on the way up to this farther
+                             #   (distance and lateral): no episodes starting on noise
+give_way_watch: 3.0          # after an episode, turn towards the leader going by this long,
+                             #   facing where it drives on while the marker is lost this long
+                             #   (at most lost_timeout)
 heading_source: marker       # 'marker' (marker pose + attachment) or 'tf' (look up
                              #   leader_frame in tf: ground truth, for comparison only)
 leader_frame: leader_tf/base_link       # used only with heading_source tf

@@ -1,10 +1,14 @@
 """Giving way (following.give_way and the machine's use of it), with a fake clock."""
 import math
 
-from leader_follower.following.give_way import GiveWay, OwnTrail, reverse_steer
+import pytest
+
+from leader_follower.following.give_way import (
+    ASIDE_BACK, ASIDE_SIDE, GiveWay, OwnTrail, aside_spot, reverse_steer)
 from leader_follower.following.machine import FollowerMachine
+from leader_follower.following.viewing import bearing_error
 from leader_follower.following.types import (
-    DETECT_FOLLOW, NAV_IDLE, FollowerParams, Inputs, ModeChange, Note, Velocity)
+    DETECT_FOLLOW, NAV_IDLE, ROTATE_SEARCH, FollowerParams, Inputs, ModeChange, Note, Velocity)
 from leader_follower.goal_geometry import Pose2D
 from leader_follower.leader_goal import parse_leader_goal
 
@@ -228,3 +232,187 @@ def test_the_machine_stands_and_turns_towards_a_leader_going_by():
 
 def of_kind(commands, kind):
     return [c for c in commands if isinstance(c, kind)]
+
+
+class FreeSpace:
+    """A map whose free space is y >= limit (a wall south of it)."""
+
+    def __init__(self, limit):
+        self.limit = limit
+
+    def clear(self, x, y, radius):
+        return y - radius >= self.limit
+
+
+def test_an_episode_stays_on_within_the_margin_and_starts_once_on_noise():
+    # the leader creeps towards the follower at the threshold, its distance noisy by 2 cm
+    def episodes(margin):
+        give_way = GiveWay(FollowerParams(give_way_margin=margin))
+        walked(give_way, [(0.05 * k, 0.0) for k in range(41)])
+        follower, starts, t = Pose2D(2.0, 0.0, 0.0), 0, 5.0
+        for k in range(200):
+            gap = 1.49 + (0.03 if k % 40 < 20 else 0.0)
+            leader = Pose2D(2.0 + gap, 0.0, math.pi)
+            _, events = give_way.step(t, follower, leader, (-0.1, 0.0), None)
+            starts += sum(e.startswith('giving way:') for e in events)
+            t += 0.1
+        return starts
+
+    assert episodes(0.0) > 1           # no margin: it starts again and again
+    assert episodes(FollowerParams().give_way_margin) == 1
+
+
+def test_the_margin_widens_the_line_during_an_episode_only():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    follower = Pose2D(0.0, 0.0, 0.0)
+    off_line = Pose2D(1.0, p.give_way_lateral + 0.1, math.pi)
+    assert give_way.on_way(0.0, follower, off_line, (-0.2, 0.0)) is None
+    give_way.active = True
+    assert 'comes towards' in give_way.on_way(0.0, follower, off_line, (-0.2, 0.0))
+    beyond = Pose2D(p.give_way_distance + p.give_way_margin + 0.05, 0.0, math.pi)
+    assert give_way.on_way(0.0, follower, beyond, (-0.2, 0.0)) is None
+
+
+def test_aside_spot_is_behind_and_off_the_leaders_line_where_the_map_is_free():
+    follower = Pose2D(0.0, 0.0, 0.0)
+    # the leader comes west along y = 0.2: the follower is south of its line
+    leader, towards = Pose2D(1.2, 0.2, math.pi), (-0.2, 0.0)
+    x, y = aside_spot(follower, leader, towards)
+    assert x == pytest.approx(-ASIDE_BACK) and y == pytest.approx(-ASIDE_SIDE)
+    # a wall south: the other side
+    x, y = aside_spot(follower, leader, towards, FreeSpace(-0.1))
+    assert y == pytest.approx(ASIDE_SIDE)
+    assert aside_spot(follower, leader, towards, FreeSpace(5.0)) is None
+
+
+def test_without_a_trail_the_follower_backs_aside_off_the_leaders_line():
+    give_way = GiveWay(FollowerParams())
+    follower, leader, towards = Pose2D(0.0, 0.0, 0.0), Pose2D(1.2, 0.1, math.pi), (-0.2, 0.0)
+    t, events = 0.0, []
+    for _ in range(60):
+        command, news = give_way.step(t, follower, leader, towards, 1.0)
+        events += news
+        if command is None or command == (0.0, 0.0):
+            break
+        yaw = follower.yaw + command.angular * 0.1
+        follower = Pose2D(follower.x + command.linear * 0.1 * math.cos(yaw),
+                          follower.y + command.linear * 0.1 * math.sin(yaw), yaw)
+        t += 0.1
+    assert events[0].endswith('backing aside')
+    assert follower.x < -0.3 and follower.y < -0.2     # behind and south, off the line y = 0.1
+    assert math.dist((follower.x, follower.y), (-ASIDE_BACK, -ASIDE_SIDE)) < 0.2
+
+
+def test_no_aside_spot_free_means_standing():
+    give_way = GiveWay(FollowerParams())
+    command, events = give_way.step(0.0, Pose2D(0.0, 0.0, 0.0), Pose2D(1.2, 0.1, math.pi),
+                                    (-0.2, 0.0), 1.0, FreeSpace(5.0))
+    assert command == (0.0, 0.0) and events
+
+
+def test_an_episode_end_starts_a_watch_but_not_after_a_timeout():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    walked(give_way, [(0.05 * k, 0.0) for k in range(41)])
+    follower, leader = Pose2D(2.0, 0.0, 0.0), Pose2D(3.0, 0.0, math.pi)
+    give_way.step(5.0, follower, leader, (-0.2, 0.0), None)
+    assert 'watching the leader go by' in give_way.end(6.0, 'test')
+    assert give_way.watching(6.0 + p.give_way_watch) and \
+        not give_way.watching(6.1 + p.give_way_watch)
+    assert give_way.stop_watching(7.0, 'seen').startswith('watching the leader go by ends')
+    assert not give_way.watching(7.0)
+    timing = GiveWay(FollowerParams(give_way_timeout=1.0))
+    walked(timing, [(0.05 * k, 0.0) for k in range(41)])
+    events, t = [], 5.0
+    while t < 7.0:
+        events += timing.step(t, follower, leader, (-0.2, 0.0), 0.0)[1]
+        t += 0.1
+    assert 'longer than 1 s' in events[-1] and 'watching' not in events[-1]
+    assert not timing.watching(t)
+
+
+def passing_run(params, lost_from, until, leader_at, follower=Pose2D(2.0, 0.0, 0.0)):
+    """The machine with its own trail behind it; detections of leader_at(t) until
+    lost_from; the follower turns (and backs) as commanded. (machine, outputs per tick,
+    follower poses per tick)."""
+    machine = FollowerMachine(params, start_time=0.0)
+    machine.give_way.trail.points = [(0.1 * k, 0.0) for k in range(21)]
+    out, poses, t, command = [], [], 0.0, Velocity(0.0, 0.0)
+    while t < until:
+        seen = t < lost_from
+        tick = machine.step(Inputs(t, follower, leader_at(t) if seen else None,
+                                   t - 0.05 if seen else None, WEST_ROOM, False, NAV_IDLE,
+                                   1.0, 1.0))
+        velocities = of_kind(tick, Velocity)
+        command = velocities[-1] if velocities else command
+        yaw = follower.yaw + command.angular * 0.1
+        follower = Pose2D(follower.x + command.linear * 0.1 * math.cos(yaw),
+                          follower.y + command.linear * 0.1 * math.sin(yaw), yaw)
+        out.append(tick)
+        poses.append(follower)
+        t = round(t + 0.1, 6)
+    return machine, out, poses
+
+
+def going_by(t):
+    """West along y = 0.6 at 0.2 m/s, passing the follower at (2, 0) at t = 7.5 s."""
+    return Pose2D(3.5 - 0.2 * t, 0.6, math.pi)
+
+
+def test_the_follower_watches_a_leader_going_by_and_turns_where_it_drives_on():
+    p = FollowerParams()
+    # the marker is lost beside the follower (too near, edge-on) at 7 s
+    machine, out, poses = passing_run(p, 7.0, 7.0 + p.give_way_watch - 0.2, going_by)
+    notes = [c.text for tick in out for c in tick if isinstance(c, Note)]
+    assert any(n.startswith('giving way: the leader comes towards') for n in notes)
+    assert any(n.startswith('giving way ends') and 'watching the leader go by' in n
+               for n in notes)
+    assert not [c for tick in out for c in tick if isinstance(c, ModeChange)]
+    assert machine.mode == DETECT_FOLLOW
+    # past predict_limit it still turns left, towards where the leader drove on: at the end
+    # it faces the leader (which it backed along with) to within 0.3 rad
+    late = of_kind(out[int(10 * (7.0 + p.predict_limit)) + 2], Velocity)
+    assert late and late[-1].angular > 0
+    end = 0.1 * (len(poses) - 1)
+    assert abs(bearing_error(poses[-1], going_by(end))) < 0.3
+
+
+def test_the_watch_ends_after_give_way_watch_and_the_search_follows():
+    p = FollowerParams()
+    machine, out, _ = passing_run(p, 7.0, 7.0 + p.lost_timeout + 0.5, going_by)
+    notes = [c.text for tick in out for c in tick if isinstance(c, Note)]
+    assert any(n.startswith('watching the leader go by ends') and 'marker lost for' in n
+               for n in notes)
+    changes = [c for tick in out for c in tick if isinstance(c, ModeChange)]
+    assert changes and changes[0].mode == ROTATE_SEARCH
+
+
+def test_while_backing_the_follower_turns_towards_a_leader_off_the_cameras_axis():
+    p = FollowerParams()
+    machine = FollowerMachine(p, start_time=0.0)
+    machine.give_way.trail.points = [(0.1 * k, 0.0) for k in range(21)]
+    follower = Pose2D(2.0, 0.0, 0.0)
+    t = 5.0
+    machine.step(Inputs(t, follower, Pose2D(3.2, 0.3, math.pi), t - 0.05, WEST_ROOM, False,
+                        NAV_IDLE, 1.0, 1.0))
+    machine.tracker.velocity = (-0.2, 0.0)
+    out = machine.step(Inputs(t + 0.1, follower, Pose2D(3.18, 0.3, math.pi), t + 0.05,
+                              WEST_ROOM, False, NAV_IDLE, 1.0, 1.0))
+    assert machine.give_way.active and of_kind(out, Velocity)[-1].linear < 0
+    # still coming, but 0.6 rad to the left of the camera's axis
+    left = Pose2D(2.0 + 0.9 * math.cos(0.6), 0.9 * math.sin(0.6), math.pi)
+    machine.tracker.pose, machine.tracker.velocity = left, (-0.2, -0.1)
+    out = machine.step(Inputs(t + 0.2, follower, left, t + 0.15, WEST_ROOM, False, NAV_IDLE,
+                              1.0, 1.0))
+    velocity = of_kind(out, Velocity)[-1]
+    assert machine.give_way.active and velocity.linear == 0.0 and velocity.angular > 0
+    # no room to turn: it backs on
+    out = machine.step(Inputs(t + 0.3, follower, left, t + 0.25, WEST_ROOM, False, NAV_IDLE,
+                              0.2, 1.0))
+    assert of_kind(out, Velocity)[-1].linear < 0
+
+
+def test_a_watch_longer_than_lost_timeout_is_refused():
+    with pytest.raises(ValueError, match=r'~give_way_watch \(5.0\) must be <= ~lost_timeout'):
+        FollowerMachine(FollowerParams(give_way_watch=5.0), 0.0)

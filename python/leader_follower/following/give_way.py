@@ -7,13 +7,20 @@ follower is on the leader's way when the leader is within `distance` and either
 - is stuck: the leader has had a goal (/leader_goal) farther than `goal_far` from it for
   `stuck_time` and has moved less than `stuck_motion` in that time (its move_base finds
   no way: in a narrow place the follower is the likely obstacle).
+During an episode the leader stays on the way up to `margin` farther (distance and
+lateral), so that noise round a threshold does not start and end episodes in turn.
 Then the follower reverses along the way it came (its own breadcrumbs) at `speed`, so that
 its camera keeps facing the leader, at most `max_back` m per episode and only with room
 behind it (min_backoff_clearance of the laser's rear clearance; move_base checks every
-such command against the footprint too). The episode ends when the leader has not been on
-the way for `hold` s (meanwhile the follower stands, facing it as it goes by), or after
-`timeout` s (then none starts for `timeout` s); the state machine ends it too when the
-marker has not been seen for predict_limit. Time comes in as an argument, so unit tests
+such command against the footprint too). With no trail behind it (it has not moved yet)
+it backs aside instead: to a spot behind it and off the leader's line, free on the map.
+The episode ends when the leader has not been on the way for `hold` s (meanwhile the
+follower stands, facing it as it goes by), or after `timeout` s (then none starts for
+`timeout` s); the state machine ends it too when the marker has not been seen for
+predict_limit. After an episode the follower watches the leader go by for `watch` s: it
+keeps turning towards it, and while the marker is lost (a leader passing beside is too
+near and edge-on to be seen) towards where it drives on (extrapolate), for as long as the
+marker has been lost for at most `watch` s. Time comes in as an argument, so unit tests
 drive it with a fake clock.
 """
 import math
@@ -26,6 +33,10 @@ CRUMB_SPACING = 0.1   # m between two crumbs of the follower's own trail
 TRAIL_LENGTH = 8.0    # m of own trail kept
 STUCK_GAP = 0.5      # s, longer gaps between sightings: not seen stuck all along
 LOOKAHEAD = 0.5       # m, the crumb steered to while backing is at least this far
+ASIDE_BACK = 0.6      # m behind the follower, the spot it backs aside to without a trail
+ASIDE_SIDE = 0.4      # m off the leader's line (beyond where the follower is), that spot
+ASIDE_CLEARANCE = 0.25  # m of free map round that spot (the Waffle's circumscribed radius)
+ASIDE_REACHED = 0.15  # m, nearer than this the spot is reached
 
 
 class OwnTrail:
@@ -50,6 +61,31 @@ class OwnTrail:
         while self.points and math.dist((x, y), self.points[-1]) < lookahead:
             self.points.pop()
         return self.points[-1] if self.points else None
+
+
+def extrapolate(pose, velocity, dt):
+    """(x, y) of pose moved dt s along velocity (the leader going on as it went)."""
+    return pose.x + velocity[0] * dt, pose.y + velocity[1] * dt
+
+
+def aside_spot(follower, leader, velocity, free_space=None):
+    """(x, y) ASIDE_BACK behind the follower and ASIDE_SIDE off the leader's line of travel
+    on the far side from it (the side the follower already is on; the other one when that
+    is not free on the map), None when neither is free."""
+    c, s = math.cos(follower.yaw), math.sin(follower.yaw)
+    back = (follower.x - ASIDE_BACK * c, follower.y - ASIDE_BACK * s)
+    vx, vy = velocity
+    if math.hypot(vx, vy) < 1e-6:
+        vx, vy = follower.x - leader.x, follower.y - leader.y
+    norm = math.hypot(vx, vy) or 1.0
+    nx, ny = -vy / norm, vx / norm          # left of the leader's line of travel
+    if nx * (follower.x - leader.x) + ny * (follower.y - leader.y) < 0:
+        nx, ny = -nx, -ny
+    for side in (1.0, -1.0):
+        spot = (back[0] + side * ASIDE_SIDE * nx, back[1] + side * ASIDE_SIDE * ny)
+        if free_space is None or free_space.clear(spot[0], spot[1], ASIDE_CLEARANCE):
+            return spot
+    return None
 
 
 def reverse_steer(follower, target, speed):
@@ -84,6 +120,8 @@ class GiveWay:
         self._goal = None          # the leader's goal being watched for progress
         self._goal_time = None     # when it was first seen
         self._history = deque()    # (t, x, y) of the leader, for stuck_time
+        self._aside = None         # the spot backed aside to in this episode (no trail)
+        self.watch_start = None    # when the latest episode ended: watching the leader go by
 
     def observe(self, now, follower, leader, goal):
         """Record the follower's trail (when not backing), the leader's goal and the
@@ -102,8 +140,9 @@ class GiveWay:
     def on_way(self, now, follower, leader, velocity):
         """Why the follower stands on the leader's way, or None."""
         p = self.params
+        margin = p.give_way_margin if self.active else 0.0
         gap = math.dist((follower.x, follower.y), (leader.x, leader.y))
-        if gap > p.give_way_distance or gap < 1e-6:
+        if gap > p.give_way_distance + margin or gap < 1e-6:
             return None
         ux, uy = (follower.x - leader.x) / gap, (follower.y - leader.y) / gap
         vx, vy = velocity
@@ -112,7 +151,7 @@ class GiveWay:
         if closing > p.give_way_approach_speed and speed > 0:
             # the follower's distance from the leader's line of travel
             off = abs(vx * (follower.y - leader.y) - vy * (follower.x - leader.x)) / speed
-            if off <= p.give_way_lateral:
+            if off <= p.give_way_lateral + margin:
                 return 'the leader comes towards the follower (%.2f m/s, %.2f m away, %.2f m ' \
                     'off its line)' % (closing, gap, off)
         stuck = self._stuck(now, leader)
@@ -139,9 +178,10 @@ class GiveWay:
         return 'the leader has not moved towards room %s for %.1f s (moved %.2f m)' \
             % (self._goal[0], now - self._goal_time, moved)
 
-    def step(self, now, follower, leader, velocity, rear_clearance):
+    def step(self, now, follower, leader, velocity, rear_clearance, free_space=None):
         """(command or None, events): a GiveWayCommand while giving way, None otherwise;
-        events are the texts of an episode's start and end, for the log."""
+        events are the texts of an episode's start and end, for the log. free_space
+        (following.free_space.FreeSpace, or None) checks the spot backed aside to."""
         p, events = self.params, []
         why = self.on_way(now, follower, leader, velocity)
         if not self.active:
@@ -150,7 +190,9 @@ class GiveWay:
                 return None, events
             self.active, self.reason, self.start = True, why, now
             self.backed, self._last_xy, self._off_since = 0.0, None, None
-            events.append('giving way: %s: backing along its own trail' % why)
+            self._aside, self.watch_start = None, None
+            how = 'backing along its own trail' if self.trail.points else 'backing aside'
+            events.append('giving way: %s: %s' % (why, how))
         if self._last_xy is not None:
             self.backed += math.dist(self._last_xy, (follower.x, follower.y))
         self._last_xy = (follower.x, follower.y)
@@ -170,13 +212,39 @@ class GiveWay:
                                    % p.give_way_timeout))
             return None, events
         target = self.trail.behind(follower.x, follower.y, LOOKAHEAD)
+        if target is None:
+            target = self._aside_target(follower, leader, velocity, free_space)
         room = rear_clearance is None or rear_clearance >= p.min_backoff_clearance
         if target is None or self.backed >= p.give_way_max_back or not room:
             return GiveWayCommand(0.0, 0.0), events
         return GiveWayCommand(*reverse_steer(follower, target, p.give_way_speed)), events
 
+    def _aside_target(self, follower, leader, velocity, free_space):
+        """The spot to back aside to (chosen once an episode), None when there is none or
+        it has been reached."""
+        if self._aside is None:
+            self._aside = aside_spot(follower, leader, velocity, free_space) or ()
+        if not self._aside or math.dist(self._aside, (follower.x, follower.y)) < ASIDE_REACHED:
+            return None
+        return self._aside
+
     def end(self, now, why):
-        """End the episode (the machine calls this when the marker is lost, too)."""
+        """End the episode (the machine calls this when the marker is lost, too); unless it
+        timed out, the follower then watches the leader go by."""
         self.active = False
-        return 'giving way ends: %s (backed %.2f m in %.1f s)' % (why, self.backed,
-                                                                  now - self.start)
+        timed_out = self._paused_until is not None and now < self._paused_until
+        self.watch_start = None if timed_out else now
+        watch = '' if timed_out else '; watching the leader go by for up to %.1f s' \
+            % self.params.give_way_watch
+        return 'giving way ends: %s (backed %.2f m in %.1f s)%s' % (
+            why, self.backed, now - self.start, watch)
+
+    def watching(self, now):
+        """True within give_way_watch s after an episode's end."""
+        return self.watch_start is not None and \
+            now - self.watch_start <= self.params.give_way_watch
+
+    def stop_watching(self, now, why):
+        """End the watch; the text for the log."""
+        since, self.watch_start = self.watch_start, None
+        return 'watching the leader go by ends after %.1f s: %s' % (now - since, why)

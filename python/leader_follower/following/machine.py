@@ -26,7 +26,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
-from leader_follower.following.give_way import GiveWay
+from leader_follower.following.give_way import GiveWay, extrapolate
 from leader_follower.following.tracker import LeaderTracker
 from leader_follower.following.trail import Trail
 from leader_follower.following.types import (
@@ -183,22 +183,28 @@ class FollowerMachine:
 
     def _give_way(self, inputs, leader):
         """Back along the follower's own trail while it stands on the leader's way (see
-        give_way.py); True while giving way."""
-        was = self.give_way.active
+        give_way.py), turning towards the leader first when it is more than view_limit off
+        the camera's axis (going by); after the episode, watch it go by. True while giving
+        way or turning to watch."""
+        was, p = self.give_way.active, self.params
         command, events = self.give_way.step(inputs.now, inputs.follower, leader,
-                                             self.tracker.velocity, inputs.rear_clearance)
+                                             self.tracker.velocity, inputs.rear_clearance,
+                                             inputs.free_space)
         for text in events:
             self._out.append(Note(text))
         if command is None:
             if was:
                 self._out.append(Velocity(0.0, 0.0))
-            return False
+            return self._watch(inputs, leader)
         if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
             self._cancel(inputs.nav, 'giving way to the leader')
         if command.linear == 0.0 and command.angular == 0.0:
             # no room or trail left behind: stand, facing the leader
-            if not self._face(inputs, leader, self.params.face_tolerance):
+            if not self._face(inputs, leader, p.face_tolerance):
                 self._out.append(Velocity(0.0, 0.0))
+            return True
+        off = viewing.needs_turn(viewing.bearing_error(inputs.follower, leader), p.view_limit)
+        if (off or self._turning) and self._face(inputs, leader, p.view_limit):
             return True
         self._turning = False
         self._out.append(Velocity(command.linear, command.angular))
@@ -206,15 +212,47 @@ class FollowerMachine:
 
     def _end_give_way(self, inputs, age):
         """The marker lost while giving way: go on with the predicted leader for
-        predict_limit, then end the episode; True while still giving way."""
-        if not self.give_way.active:
+        predict_limit, then end the episode; then, while watching the leader go by, face
+        where it drives on (the marker lost for at most give_way_watch). True meanwhile."""
+        p, give_way = self.params, self.give_way
+        if not give_way.active and not give_way.watching(inputs.now):
             return False
-        if age is not None and age <= self.params.predict_limit and inputs.follower is not None:
-            return self._give_way(inputs, self.tracker.estimate(inputs.now))
-        self._out.append(Note(self.give_way.end(inputs.now, 'marker lost for %.2f s'
-                                                % (age or 0.0))))
-        self._out.append(Velocity(0.0, 0.0))
-        return False
+        if give_way.active:
+            if age is not None and age <= p.predict_limit and inputs.follower is not None:
+                return self._give_way(inputs, self.tracker.estimate(inputs.now))
+            self._out.append(Note(give_way.end(inputs.now, 'marker lost for %.2f s'
+                                               % (age or 0.0))))
+            self._out.append(Velocity(0.0, 0.0))
+        if age is None or inputs.follower is None or self.tracker.pose is None:
+            return False
+        x, y = extrapolate(self.tracker.pose, self.tracker.velocity, age)
+        leader = geo.Pose2D(x, y, self.tracker.pose.yaw)
+        if age > p.give_way_watch or \
+                geo.distance(inputs.follower, leader) > p.view_turn_distance:
+            self._out.append(Note(give_way.stop_watching(
+                inputs.now, 'marker lost for %.2f s, %.2f m from the leader driven on'
+                % (age, geo.distance(inputs.follower, leader)))))
+            return False
+        if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
+            self._cancel(inputs.nav, 'watching the leader go by')
+        if not self._face(inputs, leader, p.face_tolerance):
+            self._out.append(Velocity(0.0, 0.0))
+        return True
+
+    def _watch(self, inputs, leader):
+        """Within give_way_watch after an episode, a seen leader within view_turn_distance
+        and more than view_limit off the camera's axis is turned towards (it goes by);
+        True while turning."""
+        p = self.params
+        if not self.give_way.watching(inputs.now) or \
+                geo.distance(inputs.follower, leader) > p.view_turn_distance:
+            return False
+        off = viewing.needs_turn(viewing.bearing_error(inputs.follower, leader), p.view_limit)
+        if not (off or self._turning):
+            return False
+        if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
+            self._cancel(inputs.nav, 'turning towards the leader going by')
+        return self._face(inputs, leader, p.view_limit)
 
     def _face(self, inputs, leader, limit):
         """Turn in place towards the leader when it is more than limit off the camera's

@@ -65,6 +65,8 @@ class FollowerParams:
     give_way_max_back: float = 3.0      # m backed per give-way episode at most
     give_way_hold: float = 1.5          # s off the leader's way before an episode ends
     give_way_timeout: float = 30.0      # s, an episode's limit (and the pause after it)
+    give_way_margin: float = 0.3        # m, an episode's leader stays on the way this farther
+    give_way_watch: float = 3.0         # s after an episode: turn towards the leader going by
 
     def validate(self, where='follower'):
         """Raise ValueError naming the parameter and its value."""
@@ -92,9 +94,10 @@ class FollowerParams:
             if getattr(self, name) <= 0:
                 raise ValueError('%s: ~%s = %r must be positive'
                                  % (where, name, getattr(self, name)))
-        if self.predict_limit > self.lost_timeout:
-            raise ValueError('%s: ~predict_limit (%r) must be <= ~lost_timeout (%r)'
-                             % (where, self.predict_limit, self.lost_timeout))
+        for name in ('predict_limit', 'give_way_watch'):
+            if getattr(self, name) > self.lost_timeout:
+                raise ValueError('%s: ~%s (%r) must be <= ~lost_timeout (%r)'
+                                 % (where, name, getattr(self, name), self.lost_timeout))
         return self
 
 
