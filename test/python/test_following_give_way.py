@@ -416,3 +416,32 @@ def test_while_backing_the_follower_turns_towards_a_leader_off_the_cameras_axis(
 def test_a_watch_longer_than_lost_timeout_is_refused():
     with pytest.raises(ValueError, match=r'~give_way_watch \(5.0\) must be <= ~lost_timeout'):
         FollowerMachine(FollowerParams(give_way_watch=5.0), 0.0)
+
+
+def test_turns_while_watching_do_not_pause_the_view_turns_after_it():
+    p = FollowerParams()
+    machine = FollowerMachine(p, start_time=0.0)
+    follower, t = Pose2D(0.0, 0.0, 0.0), 5.0
+
+    def step(bearing, gap=1.3):
+        leader = Pose2D(gap * math.cos(bearing), gap * math.sin(bearing), 0.0)
+        return machine.step(Inputs(t, follower, leader, t - 0.05, WEST_ROOM, False, NAV_IDLE,
+                                   1.0, 1.0))
+
+    step(0.0)
+    machine.give_way.watch_start = t
+    turns = []
+    for k in range(1, 17):      # the leader goes round to 0.8 rad to the left
+        t += 0.1
+        turns += of_kind(step(0.05 * k), Velocity)
+    assert turns and turns[-1].angular > 0
+    while turns[-1].angular != 0.0:
+        follower = follower._replace(yaw=follower.yaw + 0.1 * turns[-1].angular)
+        t += 0.1
+        turns += of_kind(step(0.8), Velocity)
+    # the watch is over; at once the leader is 0.6 rad off the axis: a view turn, no pause
+    t = machine.give_way.watch_start + p.give_way_watch + 0.1
+    for k in range(1, 13):
+        t += 0.1
+        out = step(0.8 + 0.05 * k)
+    assert of_kind(out, Velocity) and of_kind(out, Velocity)[-1].angular > 0

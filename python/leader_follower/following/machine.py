@@ -200,11 +200,11 @@ class FollowerMachine:
             self._cancel(inputs.nav, 'giving way to the leader')
         if command.linear == 0.0 and command.angular == 0.0:
             # no room or trail left behind: stand, facing the leader
-            if not self._face(inputs, leader, p.face_tolerance):
+            if not self._face_by(inputs, leader, p.face_tolerance):
                 self._out.append(Velocity(0.0, 0.0))
             return True
         off = viewing.needs_turn(viewing.bearing_error(inputs.follower, leader), p.view_limit)
-        if (off or self._turning) and self._face(inputs, leader, p.view_limit):
+        if (off or self._turning) and self._face_by(inputs, leader, p.view_limit):
             return True
         self._turning = False
         self._out.append(Velocity(command.linear, command.angular))
@@ -235,7 +235,7 @@ class FollowerMachine:
             return False
         if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
             self._cancel(inputs.nav, 'watching the leader go by')
-        if not self._face(inputs, leader, p.face_tolerance):
+        if not self._face_by(inputs, leader, p.face_tolerance):
             self._out.append(Velocity(0.0, 0.0))
         return True
 
@@ -252,7 +252,15 @@ class FollowerMachine:
             return False
         if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
             self._cancel(inputs.nav, 'turning towards the leader going by')
-        return self._face(inputs, leader, p.view_limit)
+        return self._face_by(inputs, leader, p.view_limit)
+
+    def _face_by(self, inputs, leader, limit):
+        """_face for giving way and watching: these turns do not count as detect_follow's
+        view turns (they start no view_turn_pause)."""
+        turn_end = self._turn_end
+        turning = self._face(inputs, leader, limit)
+        self._turn_end = turn_end
+        return turning
 
     def _face(self, inputs, leader, limit):
         """Turn in place towards the leader when it is more than limit off the camera's
