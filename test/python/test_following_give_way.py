@@ -445,3 +445,12 @@ def test_turns_while_watching_do_not_pause_the_view_turns_after_it():
         t += 0.1
         out = step(0.8 + 0.05 * k)
     assert of_kind(out, Velocity) and of_kind(out, Velocity)[-1].angular > 0
+
+
+def test_a_leader_seen_from_behind_is_not_coming_towards_the_follower():
+    # its estimate creeps nearer (the follower's own motion seen through latency), but it
+    # faces away: not on the way
+    give_way = GiveWay(FollowerParams())
+    follower = Pose2D(0.0, 0.0, 0.0)
+    assert give_way.on_way(0.0, follower, Pose2D(1.2, 0.0, 0.0), (-0.15, 0.0)) is None
+    assert give_way.on_way(0.0, follower, Pose2D(1.2, 0.0, 2.0), (-0.15, 0.0)) is not None

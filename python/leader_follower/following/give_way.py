@@ -2,8 +2,9 @@
 
 Parameters are FollowerParams' give_way_* fields (named without the prefix here). The
 follower is on the leader's way when the leader is within `distance` and either
-- approaches it: the leader's velocity towards the follower exceeds `approach_speed` and
-  the follower is within `lateral` of the line the leader drives along (it turned back); or
+- approaches it: the leader's velocity towards the follower exceeds `approach_speed`, the
+  follower is within `lateral` of the line the leader drives along and the leader faces the
+  follower's side (it turned back); or
 - is stuck: the leader has had a goal (/leader_goal) farther than `goal_far` from it for
   `stuck_time` and has moved less than `stuck_motion` in that time (its move_base finds
   no way: in a narrow place the follower is the likely obstacle).
@@ -148,7 +149,10 @@ class GiveWay:
         vx, vy = velocity
         closing = vx * ux + vy * uy
         speed = math.hypot(vx, vy)
-        if closing > p.give_way_approach_speed and speed > 0:
+        # facing the follower's side: it turned back (a leader seen from behind whose
+        # estimate creeps nearer is the follower's own motion seen through its latency)
+        facing = math.cos(leader.yaw) * ux + math.sin(leader.yaw) * uy > 0
+        if closing > p.give_way_approach_speed and speed > 0 and facing:
             # the follower's distance from the leader's line of travel
             off = abs(vx * (follower.y - leader.y) - vy * (follower.x - leader.x)) / speed
             if off <= p.give_way_lateral + margin:
