@@ -454,3 +454,40 @@ def test_a_leader_seen_from_behind_is_not_coming_towards_the_follower():
     follower = Pose2D(0.0, 0.0, 0.0)
     assert give_way.on_way(0.0, follower, Pose2D(1.2, 0.0, 0.0), (-0.15, 0.0)) is None
     assert give_way.on_way(0.0, follower, Pose2D(1.2, 0.0, 2.0), (-0.15, 0.0)) is not None
+
+
+def test_a_loss_that_began_within_the_watch_is_watched_on():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    give_way.watch_start = 10.0
+    end = 10.0 + p.give_way_watch
+    assert give_way.watching(end) and not give_way.watching(end + 0.5)
+    # lost 1 s before the watch's end: still watched (the machine ends it at give_way_watch)
+    assert give_way.watching(end + 0.5, age=1.5)
+    # lost after the watch's end: not watched
+    assert not give_way.watching(end + 1.0, age=0.5)
+
+
+def test_the_machine_watches_a_loss_that_began_late_in_the_watch_to_its_limit():
+    p = FollowerParams()
+    machine = FollowerMachine(p, start_time=0.0)
+    follower, t = Pose2D(0.0, 0.0, math.pi / 2), 5.0
+    for k in range(20):     # the leader drives west 1 m north of the follower
+        machine.step(Inputs(t, follower, Pose2D(0.5 - 0.02 * k, 1.0, math.pi), t - 0.05,
+                            WEST_ROOM, False, NAV_IDLE, 1.0, 1.0))
+        t += 0.1
+    start = machine.give_way.watch_start = t - 2.5   # the marker is lost 2.5 s into the watch
+    out = []
+    while t < start + p.give_way_watch + 1.5:
+        out.append(machine.step(Inputs(t, follower, None, None, WEST_ROOM, False, NAV_IDLE,
+                                       1.0, 1.0)))
+        t += 0.1
+    commands = [c for tick in out for c in tick]
+    assert not of_kind(commands, ModeChange)
+    assert not [n for n in of_kind(commands, Note) if n.text.startswith('watching')]
+    while t < start + 2.5 + p.give_way_watch + 0.3:
+        out.append(machine.step(Inputs(t, follower, None, None, WEST_ROOM, False, NAV_IDLE,
+                                       1.0, 1.0)))
+        t += 0.1
+    notes = [c.text for tick in out for c in tick if isinstance(c, Note)]
+    assert any(n.startswith('watching the leader go by ends') for n in notes)

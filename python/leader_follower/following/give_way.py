@@ -21,7 +21,8 @@ follower stands, facing it as it goes by), or after `timeout` s (then none start
 predict_limit. After an episode the follower watches the leader go by for `watch` s: it
 keeps turning towards it, and while the marker is lost (a leader passing beside is too
 near and edge-on to be seen) towards where it drives on (extrapolate), for as long as the
-marker has been lost for at most `watch` s. Time comes in as an argument, so unit tests
+marker has been lost for at most `watch` s (past the `watch` s, too, when the marker was
+lost within them). Time comes in as an argument, so unit tests
 drive it with a fake clock.
 """
 import math
@@ -243,10 +244,14 @@ class GiveWay:
         return 'giving way ends: %s (backed %.2f m in %.1f s)%s' % (
             why, self.backed, now - self.start, watch)
 
-    def watching(self, now):
-        """True within give_way_watch s after an episode's end."""
-        return self.watch_start is not None and \
-            now - self.watch_start <= self.params.give_way_watch
+    def watching(self, now, age=None):
+        """True within give_way_watch s after an episode's end, and after that while the
+        marker was last seen (age s ago) within that time (the machine ends the watch once
+        the marker has been lost for give_way_watch)."""
+        if self.watch_start is None:
+            return False
+        end = self.watch_start + self.params.give_way_watch
+        return now <= end or (age is not None and now - age <= end)
 
     def stop_watching(self, now, why):
         """End the watch; the text for the log."""

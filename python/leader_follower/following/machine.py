@@ -215,7 +215,7 @@ class FollowerMachine:
         predict_limit, then end the episode; then, while watching the leader go by, face
         where it drives on (the marker lost for at most give_way_watch). True meanwhile."""
         p, give_way = self.params, self.give_way
-        if not give_way.active and not give_way.watching(inputs.now):
+        if not give_way.active and not give_way.watching(inputs.now, age):
             return False
         if give_way.active:
             if age is not None and age <= p.predict_limit and inputs.follower is not None:
