@@ -4,11 +4,12 @@ import math
 import pytest
 
 from leader_follower.following.give_way import (
-    ASIDE_BACK, ASIDE_SIDE, GiveWay, OwnTrail, aside_spot, reverse_steer)
+    ASIDE_BACK, ASIDE_SIDE, GiveWay, OwnTrail, aside_spot, drop_passed, reverse_steer)
 from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.viewing import bearing_error
 from leader_follower.following.types import (
-    DETECT_FOLLOW, NAV_IDLE, ROTATE_SEARCH, FollowerParams, Inputs, ModeChange, Note, Velocity)
+    DETECT_FOLLOW, NAV_IDLE, ROTATE_SEARCH, FollowerParams, Inputs, ModeChange, Note, SendGoal,
+    Velocity)
 from leader_follower.goal_geometry import Pose2D
 from leader_follower.leader_goal import parse_leader_goal
 
@@ -491,3 +492,31 @@ def test_the_machine_watches_a_loss_that_began_late_in_the_watch_to_its_limit():
         t += 0.1
     notes = [c.text for tick in out for c in tick if isinstance(c, Note)]
     assert any(n.startswith('watching the leader go by ends') for n in notes)
+
+
+def test_drop_passed_drops_the_crumbs_beside_the_follower_and_keeps_the_latest():
+    follower = Pose2D(0.0, 0.0, math.pi / 2)
+    # the leader came from the east past the follower's north side, on to the west
+    points = [(1.5, 0.6), (1.0, 0.6), (0.5, 0.6), (0.0, 0.6), (-0.5, 0.6), (-1.0, 0.6),
+              (-1.5, 0.6)]
+    assert drop_passed(points, follower, 1.0) == 5
+    assert points == [(-1.0, 0.6), (-1.5, 0.6)]
+    near = [(0.3, 0.0), (0.2, 0.0)]
+    assert drop_passed(near, follower, 1.0) == 1 and near == [(0.2, 0.0)]
+    assert drop_passed([(3.0, 0.0)], follower, 1.0) == 0
+
+
+def test_while_watching_the_follower_follows_on_from_where_it_stands():
+    p = FollowerParams()
+    machine = FollowerMachine(p, start_time=0.0)
+    follower = Pose2D(0.0, 0.0, 2.6)
+    machine.trail.points = [(0.9, 0.5), (0.6, 0.6), (0.3, 0.6), (0.0, 0.6), (-0.3, 0.6),
+                            (-0.6, 0.6), (-0.9, 0.6), (-1.2, 0.6)]
+    machine.give_way.watch_start = 5.0
+    leader = Pose2D(-1.2, 0.6, math.pi)
+    machine.tracker.pose, machine.tracker.stamp = leader, 5.0
+    out = machine.step(Inputs(5.1, follower, leader, 5.05, WEST_ROOM, False, NAV_IDLE, 1.0,
+                              1.0))
+    assert machine.trail.points[0][0] < -0.6      # the crumbs it went by beside are gone
+    goals = of_kind(out, SendGoal)
+    assert goals and goals[-1].pose.x < 0          # the goal lies west, towards the leader

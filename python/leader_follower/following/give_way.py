@@ -22,8 +22,10 @@ predict_limit. After an episode the follower watches the leader go by for `watch
 keeps turning towards it, and while the marker is lost (a leader passing beside is too
 near and edge-on to be seen) towards where it drives on (extrapolate), for as long as the
 marker has been lost for at most `watch` s (past the `watch` s, too, when the marker was
-lost within them). Time comes in as an argument, so unit tests
-drive it with a fake clock.
+lost within them). Meanwhile the crumbs of the leader's trail within `lateral` + `margin`
+of the follower are dropped (drop_passed), so that it follows the leader on from where
+it stands rather than via the spots where the leader went by. Time comes in as an
+argument, so unit tests drive it with a fake clock.
 """
 import math
 from collections import deque, namedtuple
@@ -88,6 +90,20 @@ def aside_spot(follower, leader, velocity, free_space=None):
         if free_space is None or free_space.clear(spot[0], spot[1], ASIDE_CLEARANCE):
             return spot
     return None
+
+
+def drop_passed(points, follower, reach):
+    """Drop the crumbs of the leader's trail (a list, oldest first) up to the last one
+    within reach of the follower, keeping the latest: laid as the leader went by beside
+    the follower, they are no corner for it to turn. How many were dropped."""
+    last = None
+    for i, (x, y) in enumerate(points[:-1]):
+        if math.hypot(x - follower.x, y - follower.y) < reach:
+            last = i
+    if last is None:
+        return 0
+    del points[:last + 1]
+    return last + 1
 
 
 def reverse_steer(follower, target, speed):

@@ -26,7 +26,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
-from leader_follower.following.give_way import GiveWay, extrapolate
+from leader_follower.following.give_way import GiveWay, drop_passed, extrapolate
 from leader_follower.following.tracker import LeaderTracker
 from leader_follower.following.trail import Trail
 from leader_follower.following.types import (
@@ -241,11 +241,13 @@ class FollowerMachine:
 
     def _watch(self, inputs, leader):
         """Within give_way_watch after an episode, a seen leader within view_turn_distance
-        and more than view_limit off the camera's axis is turned towards (it goes by);
-        True while turning."""
+        and more than view_limit off the camera's axis is turned towards (it goes by), and
+        the trail's crumbs beside the follower are dropped; True while turning."""
         p = self.params
-        if not self.give_way.watching(inputs.now) or \
-                geo.distance(inputs.follower, leader) > p.view_turn_distance:
+        if not self.give_way.watching(inputs.now):
+            return False
+        drop_passed(self.trail.points, inputs.follower, p.give_way_lateral + p.give_way_margin)
+        if geo.distance(inputs.follower, leader) > p.view_turn_distance:
             return False
         off = viewing.needs_turn(viewing.bearing_error(inputs.follower, leader), p.view_limit)
         if not (off or self._turning):
