@@ -195,7 +195,7 @@ class FollowerMachine:
         if command is None:
             if was:
                 self._out.append(Velocity(0.0, 0.0))
-            return self._watch(inputs, leader)
+            return self._watch_going_by(inputs, leader)
         if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
             self._cancel(inputs.nav, 'giving way to the leader')
         if command.linear == 0.0 and command.angular == 0.0:
@@ -239,7 +239,7 @@ class FollowerMachine:
             self._out.append(Velocity(0.0, 0.0))
         return True
 
-    def _watch(self, inputs, leader):
+    def _watch_going_by(self, inputs, leader):
         """Within give_way_watch after an episode, a seen leader within view_turn_distance
         and more than view_limit off the camera's axis is turned towards (it goes by), and
         the trail's crumbs beside the follower are dropped; True while turning."""
