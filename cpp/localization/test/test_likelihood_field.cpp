@@ -10,6 +10,46 @@ namespace loc = leader_follower::localization;
 using leader_follower::OccupancyMap;
 using leader_follower::Pose2D;
 
+namespace {
+
+// A free grid of width x height cells, with the cells [cx0, cx1) x [cy0, cy1) set to value.
+OccupancyMap gridWithBlock(int width, int height, double resolution, int cx0, int cx1, int cy0,
+                           int cy1, int8_t value) {
+  OccupancyMap map;
+  map.width = width;
+  map.height = height;
+  map.resolution = resolution;
+  map.data.assign(static_cast<size_t>(width) * height, OccupancyMap::kFree);
+  for (int cy = cy0; cy < cy1; ++cy)
+    for (int cx = cx0; cx < cx1; ++cx) map.data[static_cast<size_t>(cy) * width + cx] = value;
+  return map;
+}
+
+// Sets to value every cell of map whose centre (x, y) satisfies inside(x, y).
+template <typename Inside>
+void fillWhere(OccupancyMap* map, Inside inside, int8_t value) {
+  for (int cy = 0; cy < map->height; ++cy)
+    for (int cx = 0; cx < map->width; ++cx) {
+      double x = 0.0, y = 0.0;
+      map->cellToWorld(cx, cy, &x, &y);
+      if (inside(x, y)) map->data[static_cast<size_t>(cy) * map->width + cx] = value;
+    }
+}
+
+// The likelihood-field and beam models' parameters of the tests below.
+loc::LaserModelParams testModel(loc::LaserModelType type, bool unknown_is_obstacle = false) {
+  loc::LaserModelParams params;
+  params.type = type;
+  params.max_beams = 60;
+  params.sigma_hit = 0.05;
+  params.z_hit = 0.5;
+  params.z_rand = 0.5;
+  params.unknown_is_obstacle = unknown_is_obstacle;
+  return params;
+}
+
+}  // namespace
+
 TEST(DistanceField, EuclideanDistanceToTheNearestOccupiedCellCapped) {
   OccupancyMap map;
   map.width = 40;
@@ -30,23 +70,13 @@ TEST(DistanceField, EuclideanDistanceToTheNearestOccupiedCellCapped) {
 }
 
 TEST(DistanceField, MapWithoutObstaclesIsMaxDistanceEverywhere) {
-  OccupancyMap map;
-  map.width = 7;
-  map.height = 5;
-  map.resolution = 0.05;
-  map.data.assign(35, OccupancyMap::kFree);
+  const OccupancyMap map = gridWithBlock(7, 5, 0.05, 0, 0, 0, 0, OccupancyMap::kOccupied);
   const loc::DistanceField field(map, 2.0);
   for (float d : field.data()) EXPECT_FLOAT_EQ(d, 2.0f);
 }
 
 TEST(DistanceField, InsideASolidBlockTheDistanceIsToItsSurface) {
-  OccupancyMap map;
-  map.width = 30;
-  map.height = 30;
-  map.resolution = 0.1;
-  map.data.assign(30 * 30, OccupancyMap::kFree);
-  for (int cy = 5; cy < 25; ++cy)
-    for (int cx = 5; cx < 25; ++cx) map.data[cy * 30 + cx] = OccupancyMap::kOccupied;
+  OccupancyMap map = gridWithBlock(30, 30, 0.1, 5, 25, 5, 25, OccupancyMap::kOccupied);
   const loc::DistanceField field(map, 2.0);
   EXPECT_FLOAT_EQ(field.atCell(5, 15), 0.0f);    // the block's edge
   EXPECT_NEAR(field.atCell(3, 15), 0.2, 1e-5);   // outside, 2 cells off the edge
@@ -62,19 +92,10 @@ TEST(DistanceField, InsideASolidBlockTheDistanceIsToItsSurface) {
 // the beams' ends inside the wall: they must count as misses, not as hits.
 TEST(LaserModel, EndPointsSunkIntoASolidWallAreMisses) {
   OccupancyMap map = loc::test::roomMap();
-  for (int cy = 0; cy < map.height; ++cy)
-    for (int cx = 0; cx < map.width; ++cx) {
-      double x = 0.0, y = 0.0;
-      map.cellToWorld(cx, cy, &x, &y);
-      if (x < 0.0 || x > 6.0 || y < -1.0 || y > 3.0)
-        map.data[static_cast<size_t>(cy) * map.width + cx] = OccupancyMap::kOccupied;
-    }
-  loc::LaserModelParams params;
-  params.max_beams = 60;
-  params.sigma_hit = 0.05;
-  params.z_hit = 0.5;
-  params.z_rand = 0.5;
-  const loc::LaserModel model(map, params);
+  fillWhere(
+      &map, [](double x, double y) { return x < 0.0 || x > 6.0 || y < -1.0 || y > 3.0; },
+      OccupancyMap::kOccupied);
+  const loc::LaserModel model(map, testModel(loc::LaserModelType::kLikelihoodField));
   const Pose2D truth{1.0, 1.0, 0.0};
   const loc::LaserScan scan = loc::test::castScan(map, truth, 360);
   loc::ParticleSet particles = {{truth, 1.0}, {{0.8, 1.0, 0.0}, 1.0}, {{1.0, 1.2, 0.0}, 1.0}};
@@ -84,13 +105,7 @@ TEST(LaserModel, EndPointsSunkIntoASolidWallAreMisses) {
 }
 
 TEST(DistanceField, UnknownCellsAreObstaclesOnlyWhenAskedTo) {
-  OccupancyMap map;
-  map.width = 30;
-  map.height = 20;
-  map.resolution = 0.1;
-  map.data.assign(30 * 20, OccupancyMap::kFree);
-  for (int cy = 8; cy < 12; ++cy)
-    for (int cx = 10; cx < 14; ++cx) map.data[cy * 30 + cx] = OccupancyMap::kUnknown;
+  const OccupancyMap map = gridWithBlock(30, 20, 0.1, 10, 14, 8, 12, OccupancyMap::kUnknown);
   const loc::DistanceField free_space(map, 1.0, false);
   for (float d : free_space.data()) EXPECT_FLOAT_EQ(d, 1.0f);
   const loc::DistanceField obstacle(map, 1.0, true);
@@ -104,27 +119,19 @@ TEST(DistanceField, UnknownCellsAreObstaclesOnlyWhenAskedTo) {
 // outweighs itself under a model that takes those cells for free space.
 TEST(LaserModel, UnknownFurnitureCountsWhenUnknownIsAnObstacle) {
   OccupancyMap map = loc::test::roomMap();
-  for (int cy = 0; cy < map.height; ++cy)
-    for (int cx = 0; cx < map.width; ++cx) {
-      double x = 0.0, y = 0.0;
-      map.cellToWorld(cx, cy, &x, &y);
-      if ((x > 1.5 && x < 2.5 && y > -0.5 && y < 2.5) || (x > 0.0 && x < 0.6 && y > 2.0))
-        map.data[static_cast<size_t>(cy) * map.width + cx] = OccupancyMap::kUnknown;
-    }
+  fillWhere(
+      &map,
+      [](double x, double y) {
+        return (x > 1.5 && x < 2.5 && y > -0.5 && y < 2.5) || (x > 0.0 && x < 0.6 && y > 2.0);
+      },
+      OccupancyMap::kUnknown);
   const Pose2D truth{1.0, 1.0, 0.2};
   const loc::LaserScan scan = loc::test::castScan(map, truth, 360, 3.5, true);
   for (loc::LaserModelType type :
        {loc::LaserModelType::kLikelihoodField, loc::LaserModelType::kBeam}) {
     double truth_weight[2] = {0.0, 0.0};
     for (bool unknown_is_obstacle : {false, true}) {
-      loc::LaserModelParams params;
-      params.type = type;
-      params.max_beams = 60;
-      params.sigma_hit = 0.05;
-      params.z_hit = 0.5;
-      params.z_rand = 0.5;
-      params.unknown_is_obstacle = unknown_is_obstacle;
-      const loc::LaserModel model(map, params);
+      const loc::LaserModel model(map, testModel(type, unknown_is_obstacle));
       loc::ParticleSet particles = {
           {truth, 1.0}, {{1.15, 1.0, 0.2}, 1.0}, {{1.0, 0.85, 0.2}, 1.0}, {{1.0, 1.0, 0.3}, 1.0}};
       model.weigh(scan, Pose2D(), &particles);
