@@ -351,19 +351,22 @@ def test_no_room_to_turn_drives_back_for_room_first_then_turns():
     run = Run()
     run.step(3.5)
     assert run.machine.mode == ROTATE_SEARCH
-    near_wall = dict(turn_clearance=0.2, rear_clearance=0.5, front_clearance=0.05)
+    near_wall = dict(turn_clearance=0.2, rear_clearance=0.5, front_clearance=0.05,
+                     nearest_x=0.2)
     out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
                                   **near_wall))
     back = run.machine.params.backoff_speed
     assert of(out, Velocity) == [Velocity(-back, 0.0)] and run.machine.mode == ROTATE_SEARCH
     assert 'driving back for room first' in of(out, Note)[0].text
     out = run.machine.step(Inputs(4.5, run.follower, None, None, KITCHEN, False, NAV_IDLE,
-                                  turn_clearance=0.35, rear_clearance=0.4, front_clearance=0.15))
+                                  turn_clearance=0.35, rear_clearance=0.4, front_clearance=0.15,
+                                  nearest_x=0.3))
     assert of(out, Velocity) == [Velocity(0.0, 0.9)]
     # a wall behind: forward; then no room after SEARCH_ESCAPE: explore, turned 0 rad
     run = Run()
     run.step(3.5)
-    wall_behind = dict(turn_clearance=0.2, rear_clearance=0.02, front_clearance=0.6)
+    wall_behind = dict(turn_clearance=0.2, rear_clearance=0.02, front_clearance=0.6,
+                       nearest_x=-0.2)
     out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
                                   **wall_behind))
     assert of(out, Velocity) == [Velocity(back, 0.0)]
@@ -371,6 +374,24 @@ def test_no_room_to_turn_drives_back_for_room_first_then_turns():
                                   **wall_behind))
     change = of(out, ModeChange)[0]
     assert change.mode == EXPLORE and 'could not turn in place' in change.reason
+
+
+def test_no_room_to_turn_beside_an_obstacle_or_getting_closer_stops_driving_for_room():
+    run = Run()
+    run.step(3.5)
+    beside = dict(rear_clearance=0.5, front_clearance=0.5, nearest_x=0.01)
+    out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  turn_clearance=0.2, **beside))
+    assert not [v for v in of(out, Velocity) if v.linear] and run.machine.mode == EXPLORE
+    run = Run()
+    run.step(3.5)
+    ahead = dict(rear_clearance=0.5, front_clearance=0.5, nearest_x=0.15)
+    out = run.machine.step(Inputs(3.6, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  turn_clearance=0.24, **ahead))
+    assert of(out, Velocity)[0].linear < 0
+    out = run.machine.step(Inputs(3.7, run.follower, None, None, KITCHEN, False, NAV_IDLE,
+                                  turn_clearance=0.21, **ahead))   # backing brought it closer
+    assert not [v for v in of(out, Velocity) if v.linear] and run.machine.mode == EXPLORE
 
 
 def test_robot_that_cannot_turn_still_ends_the_search_on_time():

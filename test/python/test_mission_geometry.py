@@ -178,3 +178,5 @@ def test_scan_clearance_for_turning_and_backing():
     assert clearance.turn_clearance(empty) == math.inf
     assert clearance.rear_clearance(empty) == math.inf
     assert clearance.front_clearance(empty) == math.inf
+    assert clearance.nearest_x(points) == pytest.approx(laser_x, abs=1e-6)  # the left return
+    assert clearance.nearest_x(empty) is None

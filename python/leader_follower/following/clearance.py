@@ -29,6 +29,14 @@ def turn_clearance(points):
     return float(np.min(np.hypot(points[:, 0], points[:, 1])))
 
 
+def nearest_x(points):
+    """Forward coordinate (m, robot frame) of the return nearest to the centre: positive
+    ahead, negative behind; None with no return."""
+    if len(points) == 0:
+        return None
+    return float(points[int(np.argmin(np.hypot(points[:, 0], points[:, 1]))), 0])
+
+
 def rear_clearance(points, footprint=WAFFLE_FOOTPRINT, margin=0.05):
     """Free distance behind the footprint's rear edge, in a corridor as wide as the robot
     plus margin on each side (inf with nothing behind)."""

@@ -43,6 +43,8 @@ SPOT_CLEARANCE = 0.25  # m of free map round a spot the follower chooses itself 
 FREE_STEP = 0.05      # m, steps of a goal moved out of an obstacle towards the follower
 SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
 SEARCH_ESCAPE = 3.0   # s (sim) of driving (backoff_speed) to find room to turn in place
+ESCAPE_BESIDE = 0.05  # m: a nearest return this close to abeam is beside the robot
+ESCAPE_WORSE = 0.02   # m: the room to turn shrank by this much: driving does not help
 WATCH_SPEED = 0.3     # rad/s: explore waiting where the leader will come looks round this fast
 
 
@@ -443,35 +445,39 @@ class FollowerMachine:
             self._rotate(inputs, False, announce=False)
 
     def _escape_speed(self, inputs):
-        """Speed (m/s) towards more room to turn: back when there is room behind and at
-        least as much as in front, else forward; 0 with room neither way."""
+        """Speed (m/s) away from the laser return nearest to the centre: back when it is
+        ahead, forward when it is behind, with min_backoff_clearance that way; 0 when it is
+        beside the robot (driving would not make room) or there is no room that way."""
         p = self.params
+        if inputs.nearest_x is None or abs(inputs.nearest_x) < ESCAPE_BESIDE:
+            return 0.0
         rear = math.inf if inputs.rear_clearance is None else inputs.rear_clearance
         front = math.inf if inputs.front_clearance is None else inputs.front_clearance
-        if rear >= p.min_backoff_clearance and rear >= front:
-            return -p.backoff_speed
-        if front >= p.min_backoff_clearance:
-            return p.backoff_speed
-        return 0.0
+        if inputs.nearest_x > 0.0:
+            return -p.backoff_speed if rear >= p.min_backoff_clearance else 0.0
+        return p.backoff_speed if front >= p.min_backoff_clearance else 0.0
 
     def _escape(self, inputs):
-        """Drive to room for a turn in place, once per search, for at most SEARCH_ESCAPE;
-        True while driving."""
+        """Drive to room for a turn in place, once per search, for at most SEARCH_ESCAPE and
+        only while the room grows; True while driving."""
         search = self._search
         blocked = self._turn_blocked(inputs)
         if search[4] is None and blocked and not self._escaped:
             speed = self._escape_speed(inputs)
             if speed == 0.0:
                 return False
-            self._escaped, search[4] = True, inputs.now
+            self._escaped, search[4] = True, (inputs.now, speed, inputs.turn_clearance)
             self._out.append(Note('rotate&search: no room to turn in place (an obstacle %.2f m '
                                   'from the centre): driving %s for room first'
                                   % (inputs.turn_clearance,
                                      'back' if speed < 0 else 'forward')))
         if search[4] is None:
             return False
-        speed = self._escape_speed(inputs)
-        if blocked and speed != 0.0 and inputs.now - search[4] < SEARCH_ESCAPE:
+        began, speed, room = search[4]
+        shrinking = inputs.turn_clearance is not None and \
+            inputs.turn_clearance < room - ESCAPE_WORSE
+        if blocked and not shrinking and self._escape_speed(inputs) == speed and \
+                inputs.now - began < SEARCH_ESCAPE:
             self._out.append(Velocity(speed, 0.0))
             return True
         search[0], search[4] = inputs.now, None   # the turn's time starts now

@@ -114,6 +114,7 @@ class Inputs:
     rear_clearance: Optional[float] = None  # m, clearance.rear_clearance of the latest scan
     free_space: object = None               # free_space.FreeSpace of the map, None without
     front_clearance: Optional[float] = None  # m, clearance.front_clearance of the latest scan
+    nearest_x: Optional[float] = None  # m, clearance.nearest_x: ahead (+) or behind (-)
 
 
 SendGoal = namedtuple('SendGoal', 'pose reason')
