@@ -96,11 +96,9 @@ def test_a_run_whose_worker_is_killed_is_retried_on_another(cluster, tmp_path):
 def test_ctrl_c_stops_the_runs_left_and_writes_the_table_of_those_ended(cluster, tmp_path):
     local, _ = cluster
     out = tmp_path / 'interrupted'
-    # real-time factor 3: run 2 lasts ~12 s of wall time, so the interrupt comes while it
-    # runs even on a loaded machine (at the launch's 10 it can end before the signal is seen)
     process = _run_trials(local.scheduler_address, out, '--runs', '3', '--timeout', '90',
                           '--base-port', '12181', '--launch', 'eval_trial_standin.launch',
-                          'contacts:=false', 'real_time_factor:=3.0')
+                          'contacts:=false')
     try:
         last = out / 'run_2' / 'launch.log'
         _wait_for(last.exists, 120, 'launch of run 2')
