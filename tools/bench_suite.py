@@ -108,6 +108,7 @@ def main(argv=None):
     command = os.environ.get('LF_BENCH_COMMAND') or shlex.join(
         ['tools/bench_suite.py'] + (sys.argv[1:] if argv is None else list(argv)))
     per_world, everything, lines = {}, [], []
+    started_at = commit()   # the code the runs start with; the tree may move on meanwhile
     for world in args.worlds:
         runs = []
         for label, seed, path, rooms in tours(args, world):
@@ -123,10 +124,13 @@ def main(argv=None):
     per_world['overall'] = summarise(everything)
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
     load = ', '.join('%.1f' % v for v in os.getloadavg())
+    ended_at = commit()
+    code = started_at if ended_at == started_at else \
+        '%s at the start (%s at the end)' % (started_at, ended_at)
     header = ('%s; %s, %d cores (load %s at the end), Python %s; commit %s; camera 640 x 480 '
               'at 30 Hz; real-time factor %s; %d random tours of %d rooms per world%s; '
               'mission.launch arguments: %s.'
-              % (stamp, cpu_model(), os.cpu_count(), load, platform.python_version(), commit(),
+              % (stamp, cpu_model(), os.cpu_count(), load, platform.python_version(), code,
                  args.real_time_factor, args.tours, args.rooms,
                  " plus the world's own tour" if args.own_tours else '',
                  ' '.join(args.launch_args) or 'the defaults'))

@@ -29,10 +29,16 @@ def cluster():
     local.close()
 
 
+def _interruptible():
+    """In the child: Ctrl-C's default. A shell that starts the tests in the background
+    (`make test &`) ignores SIGINT in them, and the child would inherit that."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _run_trials(address, out, *argv):
     command = [sys.executable, RUN_TRIALS, '--scheduler', address, '--out', str(out), *argv]
     return subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
+                            text=True, preexec_fn=_interruptible)
 
 
 def _wait_for(condition, limit, what):
