@@ -1,0 +1,311 @@
+"""The follower's rotate_search and explore modes (see machine.py for the whole machine):
+the methods of FollowerMachine that search for a lost leader, kept apart from following it.
+They share the machine's state; FollowerMachine is the only class that uses them."""
+import math
+
+from leader_follower import goal_geometry as geo
+from leader_follower.following import viewing
+from leader_follower.following.types import (
+    EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH, Note, Velocity)
+from leader_follower.transforms import normalize_angle, yaw_of
+
+EXPLORE_RETRY = 2.0   # s (sim) between a failed explore goal and the next try
+SPOT_CLEARANCE = 0.25  # m of free map round a spot the follower chooses itself (the Waffle's
+#                        circumscribed radius): move_base refuses goals in obstacles
+SEARCH_STALL = 2.0    # s (sim): a search turn that has not turned 0.1 rad by then is refused
+SEARCH_ESCAPE = 3.0   # s (sim) of driving (backoff_speed) to find room to turn in place
+ESCAPE_BESIDE = 0.05  # m: a nearest return this close to abeam is beside the robot
+ESCAPE_WORSE = 0.02   # m: the room to turn shrank by this much: driving does not help
+WATCH_SPEED = 0.3     # rad/s: explore waiting where the leader will come looks round this fast
+
+
+class SearchModes:
+    """rotate_search and explore, mixed into FollowerMachine."""
+
+    def _start_search(self, inputs, reason):
+        self._cancel(inputs.nav, reason)
+        self._turning = self._to_trail_end = False
+        direction = 1.0
+        seen = self.last_leader
+        if seen is not None and inputs.follower is not None:
+            direction = viewing.search_direction(inputs.follower, seen, self.tracker.heading())
+        yaw = inputs.follower.yaw if inputs.follower is not None else None
+        self._search = [inputs.now, 0.0, yaw, direction, None]
+        self._escaped = self._waiting = False
+        self._enter(ROTATE_SEARCH, reason)
+        if not self._turn_blocked(inputs):
+            self._out.append(Velocity(0.0, direction * self.params.search_speed))
+        else:
+            self._rotate(inputs, False, announce=False)
+
+    def _escape_speed(self, inputs):
+        """Speed (m/s) away from the laser return nearest to the centre: back when it is
+        ahead, forward when it is behind, with min_backoff_clearance that way; 0 when it is
+        beside the robot (driving would not make room) or there is no room that way."""
+        p = self.params
+        if inputs.nearest_x is None or abs(inputs.nearest_x) < ESCAPE_BESIDE:
+            return 0.0
+        rear = math.inf if inputs.rear_clearance is None else inputs.rear_clearance
+        front = math.inf if inputs.front_clearance is None else inputs.front_clearance
+        if inputs.nearest_x > 0.0:
+            return -p.backoff_speed if rear >= p.min_backoff_clearance else 0.0
+        return p.backoff_speed if front >= p.min_backoff_clearance else 0.0
+
+    def _escape(self, inputs):
+        """Drive to room for a turn in place, once per search, for at most SEARCH_ESCAPE and
+        only while the room grows; True while driving."""
+        search = self._search
+        blocked = self._turn_blocked(inputs)
+        if search[4] is None and blocked and not self._escaped:
+            speed = self._escape_speed(inputs)
+            if speed == 0.0:
+                return False
+            self._escaped, search[4] = True, (inputs.now, speed, inputs.turn_clearance)
+            self._out.append(Note('rotate&search: no room to turn in place (an obstacle %.2f m '
+                                  'from the centre): driving %s for room first'
+                                  % (inputs.turn_clearance,
+                                     'back' if speed < 0 else 'forward')))
+        if search[4] is None:
+            return False
+        began, speed, room = search[4]
+        shrinking = inputs.turn_clearance is not None and \
+            inputs.turn_clearance < room - ESCAPE_WORSE
+        if blocked and not shrinking and self._escape_speed(inputs) == speed and \
+                inputs.now - began < SEARCH_ESCAPE:
+            self._out.append(Velocity(speed, 0.0))
+            return True
+        search[0], search[4] = inputs.now, None   # the turn's time starts now
+        return False
+
+    def _rotate(self, inputs, ended, announce=True):
+        p = self.params
+        if self._escape(inputs):
+            return
+        start, turned, previous, direction, _ = self._search
+        if inputs.follower is not None:
+            if previous is not None:
+                turned += abs(normalize_angle(inputs.follower.yaw - previous))
+            previous = inputs.follower.yaw
+        self._search = [start, turned, previous, direction, None]
+        time_limit = 2.0 * p.search_angle / p.search_speed + 2.0
+        timed_out = inputs.now - start >= time_limit
+        # move_base refuses a turn whose swept footprint is not clear (e.g. in a corner)
+        stalled = inputs.now - start >= SEARCH_STALL and turned < 0.1
+        blocked = self._turn_blocked(inputs)
+        if turned < p.search_angle and not timed_out and not blocked and not stalled:
+            self._out.append(Velocity(0.0, direction * p.search_speed))
+            return
+        if not announce:
+            return
+        self._out.append(Velocity(0.0, 0.0))
+        if blocked:
+            how = 'could not turn in place (an obstacle %.2f m from the centre) after %.2f rad' \
+                % (inputs.turn_clearance, turned)
+        elif timed_out or stalled:
+            how = 'turned only %.2f rad in %.1f s' % (turned, inputs.now - start)
+        else:
+            how = 'turned %.2f rad' % turned
+        if ended and (self.searched_last_room or self.last_room is None):
+            self._stop(inputs.nav, "the leader's tour has ended; the follower %s at the last "
+                       "room without seeing the marker" % how)
+            return
+        if self.last_room is None:
+            self._wait(inputs, 'no marker after rotate&search (%s) and no /leader_goal yet'
+                       % how)
+            return
+        goal = self._explore_goal(inputs.follower)
+        if goal is None:
+            self.searched_last_room = ended
+            self._wait(inputs, 'no marker after rotate&search (%s) at room %s'
+                       % (how, self.last_room.room))
+            return
+        self._via, along = self._explore_via(inputs.follower, inputs.free_space)
+        self._via_along = along
+        if along:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving along the '
+                        "leader's trail to (%.2f, %.2f), then where it was heading, then to "
+                        'room %s' % (how, self._via.x, self._via.y, self.last_room.room))
+            self._send(self._via, inputs.now, "explore along the leader's trail")
+        elif self._via is not None:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
+                        'where the leader was heading, then to room %s'
+                        % (how, self._via.x, self._via.y, self.last_room.room))
+            self._send(self._via, inputs.now, 'explore where the leader was heading')
+        else:
+            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
+                        % (how, self.last_room.room))
+            self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
+        self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _explore_via(self, follower, free_space=None):
+        """Explore's goal before the leader's room: (pose, True) on along the leader's trail
+        to following_distance short of where it was last seen, a lookahead at a time (so
+        that the planner cannot take another way round); (pose, False) then beyond it where
+        the leader was heading; (None, False) when neither is left."""
+        seen = self.last_leader
+        if not self._via_used and seen is not None and follower is not None:
+            seen = seen._replace(yaw=self.tracker.heading())
+            step = self.trail.ahead(follower, seen, self.params.lookahead,
+                                    self.params.following_distance)
+            if step is not None:
+                return step, True
+        return self._heading_spot(follower, free_space), False
+
+    def _heading_spot(self, follower, free_space=None):
+        """following_distance beyond where the leader was last seen along its heading (a
+        search that starts the way the leader went, so that the way to its room is the
+        leader's way too; no farther: through a door into a corridor, or round a corner, a
+        farther spot lies in the wall ahead), or as far as the map leaves free space that
+        way, once per loss; None when unknown or near."""
+        seen, heading = self.last_leader, self.tracker.heading()
+        if self._via_used or seen is None or heading is None or follower is None:
+            return None
+        self._via_used = True
+        d = self.params.following_distance
+        if self.last_room is not None:
+            x, y = self.last_room.pose[:2]
+            if math.hypot(x - seen.x, y - seen.y) <= d + self.params.following_distance:
+                return None   # the leader was arriving at its goal: explore goes there
+        if free_space is not None:
+            d = free_space.reach(seen.x, seen.y, heading, d, SPOT_CLEARANCE)
+        spot = geo.Pose2D(seen.x + d * math.cos(heading), seen.y + d * math.sin(heading),
+                          heading)
+        near = self.params.following_distance + self.params.goal_displacement
+        return spot if geo.distance(follower, spot) > near else None
+
+    def _wait(self, inputs, why):
+        """Explore with nowhere left to go: the leader comes to its goal or past where it
+        was seen; wait there, looking round, for at most explore_timeout."""
+        self._enter(EXPLORE, why + ': waiting here, looking round, for at most '
+                    'explore_timeout %.0f s' % self.params.explore_timeout)
+        self._waiting, self._via = True, None
+        self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
+
+    def _watch(self, inputs, ended):
+        """One tick of explore's wait; a new leader goal ends it (explore drives there)."""
+        p = self.params
+        if self.last_room != self.explored_room:
+            self._waiting = False
+            self._out.append(Velocity(0.0, 0.0))
+            self.explored_room = None          # explore below sends the goal of the new room
+            return False
+        if inputs.now - self.explore_start > p.explore_timeout:
+            self._out.append(Velocity(0.0, 0.0))
+            self.searched_last_room = ended     # the tour's last room: watched in vain
+            self._start_search(inputs, 'waited %.0f s (explore_timeout) without seeing the '
+                               'marker' % p.explore_timeout)
+            return True
+        turn = 0.0 if self._turn_blocked(inputs) else self._search[3] * WATCH_SPEED
+        self._out.append(Velocity(0.0, turn))
+        return True
+
+    def _explore_goal(self, follower):
+        """Short of the leader's goal by following_distance, facing it; when the follower
+        is already there, short of where the leader was last seen if that is within
+        lookahead (farther, the straight line to it may cross walls: the follower watches
+        from the room instead); None when near both."""
+        x, y, _, qx, qy, qz, qw = self.last_room.pose
+        room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
+        if follower is None:
+            return room
+        p = self.params
+        near = p.following_distance + p.goal_displacement
+        if geo.distance(follower, room) > near:
+            return geo.follow_goal(follower, room, p.following_distance, 'line_of_sight')
+        seen = self.last_leader
+        if seen is not None and near < geo.distance(follower, seen) <= p.lookahead:
+            return geo.follow_goal(follower, seen, p.following_distance, 'line_of_sight')
+        return None
+
+    def _explore(self, inputs, ended):
+        if self._waiting and self._watch(inputs, ended):
+            return
+        room = self.last_room.room
+        if self._via is not None and self.last_room == self.explored_room and \
+                inputs.now - self.explore_start <= self.params.explore_timeout:
+            p = self.params
+            along = self._via_along
+            if along and inputs.follower is None:
+                return                        # no pose this tick: the trail waits
+            if along and inputs.nav != NAV_FAILED:
+                step = self.trail.ahead(inputs.follower, self.last_leader._replace(
+                    yaw=self.tracker.heading()), p.lookahead, p.following_distance)
+                moved = step is not None and geo.distance(step, self._via) >= p.goal_displacement
+                if moved and inputs.now - self.last_goal_time >= p.min_goal_interval:
+                    self._via = step
+                    self._send(step, inputs.now, "explore on along the leader's trail")
+                    return
+                if moved or (step is not None and inputs.nav == NAV_ACTIVE):
+                    return
+            if inputs.nav == NAV_ACTIVE and not along:
+                return
+            if along:
+                if inputs.nav == NAV_FAILED:
+                    self._via_used = True     # the trail's way is blocked: on to the room
+                self._via = self._heading_spot(inputs.follower, inputs.free_space)
+                self._via_along = False
+                if self._via is not None:
+                    self._out.append(Note("explore: at the end of the leader's trail: driving "
+                                          'to (%.2f, %.2f), where it was heading'
+                                          % (self._via.x, self._via.y)))
+                    self._send(self._via, inputs.now, 'explore where the leader was heading')
+                    return
+                how = 'reached' if inputs.nav != NAV_FAILED else 'could not reach'
+                goal = self._explore_goal(inputs.follower)
+                if goal is None:
+                    self._start_search(inputs, "%s the end of the leader's trail, near room %s"
+                                       % (how, room))
+                else:
+                    self._out.append(Note("explore: %s the end of the leader's trail: driving "
+                                          'to room %s' % (how, room)))
+                    self._send(goal, inputs.now, 'explore to room %s' % room)
+                return
+            how = 'reached' if inputs.nav == NAV_SUCCEEDED else 'could not reach'
+            self._via = None
+            goal = self._explore_goal(inputs.follower)
+            if goal is None:
+                self._start_search(inputs, '%s where the leader was heading, near room %s'
+                                   % (how, room))
+            else:
+                self._out.append(Note('explore: %s where the leader was heading: driving to '
+                                      'room %s' % (how, room)))
+                self._send(goal, inputs.now, 'explore to room %s' % room)
+            return
+        self._via = None
+        if self.last_room != self.explored_room:
+            self.explored_room, self.explore_start = self.last_room, inputs.now
+            self._failed_at = None
+            goal = self._explore_goal(inputs.follower)
+            if goal is not None:
+                self._send(goal, inputs.now, "the leader's goal changed to room %s" % room)
+            else:
+                self.searched_last_room = ended
+                self._start_search(inputs, "already near room %s, the leader's new goal" % room)
+        elif inputs.nav == NAV_SUCCEEDED:
+            self.searched_last_room = ended
+            self._start_search(inputs, 'reached room %s without seeing the marker' % room)
+        elif inputs.now - self.explore_start > self.params.explore_timeout:
+            self._start_search(inputs, 'explore to room %s took longer than explore_timeout '
+                               '%.0f s' % (room, self.params.explore_timeout))
+        elif inputs.nav in (NAV_FAILED, NAV_IDLE):
+            # move_base refused or gave up (e.g. the follower is pressed against an
+            # obstacle: "start is in an obstacle"): back away during a pause, with room
+            # behind, then send the goal again, rather than flip modes each tick
+            p = self.params
+            clear = inputs.rear_clearance is None or \
+                inputs.rear_clearance >= p.min_backoff_clearance
+            if self._failed_at is None:
+                self._failed_at = inputs.now
+                self._out.append(Note('explore goal to room %s failed: backing away and trying '
+                                      'again in %.0f s' % (room, EXPLORE_RETRY)))
+            if inputs.now - self._failed_at < EXPLORE_RETRY:
+                self._out.append(Velocity(-p.backoff_speed if clear else 0.0, 0.0))
+            else:
+                self._out.append(Velocity(0.0, 0.0))
+                self._failed_at = None
+                goal = self._explore_goal(inputs.follower)
+                if goal is None:
+                    self._start_search(inputs, 'explore goal to room %s failed and the follower '
+                                       'is near it' % room)
+                else:
+                    self._send(goal, inputs.now, 'explore to room %s again' % room)
