@@ -228,8 +228,18 @@ def test_detect_follow_never_runs_on_longer_than_lost_timeout_without_detections
     for k in range(1, 100):
         changes += of(run.step(t + 0.1 * k), ModeChange)    # move_base never gets there
     change = changes[0]
-    assert change.mode == ROTATE_SEARCH and 'lost_timeout 4.00 s' in change.reason
+    # the leader was last seen 3 m ahead: explore on along its trail, no turn in place
+    assert change.mode == EXPLORE and 'lost_timeout 4.00 s' in change.reason
+    assert "driving along the leader's trail" in change.reason
     assert float(change.reason.split('for ')[1].split(' s')[0]) <= 4.0 + 0.15
+    near = Run()                                   # lost within view_turn_distance: search
+    near.follower = Pose2D(1.5, 0.0, 0.0)
+    _, t = drive(near, 1.0, 6.0)
+    changes = []
+    for k in range(1, 100):
+        near.nav = NAV_ACTIVE
+        changes += of(near.step(t + 0.1 * k), ModeChange)
+    assert changes[0].mode == ROTATE_SEARCH and 'lost_timeout 4.00 s' in changes[0].reason
 
 
 def test_stale_detection_counts_as_lost():
@@ -276,7 +286,9 @@ def test_startup_grace_then_search_towards_where_the_leader_was_heading():
             run.step(t, Pose2D(3.0 + 0.02 * k * math.cos(heading),
                                0.02 * k * math.sin(heading), heading))
             t += 0.1
+        run.follower = Pose2D(1.8, 0.0, 0.0)    # near: a loss there is searched by turning
         for k in range(1, 120):
+            run.nav = NAV_ACTIVE
             out = run.step(t + 0.1 * k)
             if run.machine.mode == ROTATE_SEARCH:
                 break
@@ -634,10 +646,11 @@ def test_explore_far_behind_goes_along_the_leaders_trail_before_its_heading_and_
     run = Run(lookahead=1.0)
     _, t = drive(run, 1.0, 6.0)                  # the follower stays at x = 0, 3 m behind
     seen = run.machine.last_leader
+    out = []
     while run.machine.mode == DETECT_FOLLOW:     # move_base never gets it there in time
         t += 0.1
-        run.step(t)
-    now, out = rotate_full_turn(run, t)
+        out = run.step(t)
+    now = t                                      # explore at lost_timeout, without a turn
     change = of(out, ModeChange)[0]
     assert change.mode == EXPLORE and "along the leader's trail" in change.reason
     step = of(out, SendGoal)[0].pose

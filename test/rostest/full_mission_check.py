@@ -101,10 +101,11 @@ class TestFullMission(unittest.TestCase):
         during = [m.mode for m in self.modes if start <= m.header.stamp.to_sec() <= end + 60]
         self.assertTrue(self.blackout.done)
         sequence = [mode for i, mode in enumerate(during) if i == 0 or during[i - 1] != mode]
-        self.assertIn('rotate_search', sequence)
-        search = sequence.index('rotate_search')
-        self.assertIn('explore', sequence[search:])
-        explore = sequence.index('explore', search)
+        # lost near, the follower turns first; lost farther, it explores along the trail
+        self.assertTrue({'rotate_search', 'explore'} & set(sequence), sequence)
+        self.assertIn('explore', sequence)
+        explore = sequence.index('explore')
+        self.assertNotIn('detect_follow', sequence[1:explore], sequence)
         self.assertIn('detect_follow', sequence[explore:])
 
 

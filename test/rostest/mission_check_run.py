@@ -69,7 +69,8 @@ class MissionRun(unittest.TestCase):
         self.assertEqual(sorted(self.plates), ['leader_marker_back', 'leader_marker_front',
                                                'leader_marker_left', 'leader_marker_right'])
         if rospy.get_param('~expect') == 'search':
-            lost = names.index('rotate_search')
+            lost = min(names.index(mode) for mode in ('rotate_search', 'explore')
+                       if mode in names)
             self.assertRegex(self.modes[lost][1], r'^(marker lost|no marker seen)',
                              self.modes[lost])
             explore = names.index('explore', lost)

@@ -168,8 +168,10 @@ class TestOutcome(unittest.TestCase):
                             % (start, end))
             self.assertTrue(all(loss['end'] is not None for loss in during), during)
             after = [m.mode for m in self.modes if m.header.stamp.to_sec() >= start]
-            self.assertIn('rotate_search', after, 'no search after the stall at %.1f s' % start)
-            search = after.index('rotate_search')
+            searches = [after.index(mode) for mode in ('rotate_search', 'explore')
+                        if mode in after]
+            self.assertTrue(searches, 'no search after the stall at %.1f s' % start)
+            search = min(searches)
             self.assertIn('detect_follow', after[search:])
 
     def test_bag_readable(self):

@@ -343,8 +343,10 @@ class FollowerMachine(SearchModes):
             self._out.append(Velocity(0.0, 0.0))
             self._turning = False
         if age > p.lost_timeout:
-            self._start_search(inputs, 'marker lost: no detection for %.2f s > lost_timeout '
-                               '%.2f s' % (age, p.lost_timeout))
+            why = 'marker lost: no detection for %.2f s > lost_timeout %.2f s' % (
+                age, p.lost_timeout)
+            if not self._explore_on_along_the_trail(inputs, why):
+                self._start_search(inputs, why)
             return
         if inputs.follower is None:
             return

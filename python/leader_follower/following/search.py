@@ -120,20 +120,40 @@ class SearchModes:
                        % (how, self.last_room.room))
             return
         self._via, along = self._explore_via(inputs.follower, inputs.free_space)
+        self._begin_explore(inputs, 'no marker after rotate&search (%s)' % how, along, goal)
+
+    def _explore_on_along_the_trail(self, inputs, why):
+        """detect_follow's limit ran out while the leader, last seen farther than
+        view_turn_distance, is somewhere ahead along its trail (gone round a corner or
+        behind something): a turn in place would only lose ground, so explore goes on
+        along the trail at once; False when there is no such trail or /leader_goal yet."""
+        seen, follower = self.last_leader, inputs.follower
+        if seen is None or follower is None or self.last_room is None or \
+                geo.distance(follower, seen) <= self.params.view_turn_distance:
+            return False
+        self._via, along = self._explore_via(follower, inputs.free_space)
+        if not along:
+            self._via = None
+            return False
+        self._cancel(inputs.nav, why)
+        self._turning = self._to_trail_end = False
+        self._begin_explore(inputs, why, along, None)
+        return True
+
+    def _begin_explore(self, inputs, why, along, goal):
         self._via_along = along
+        self._waiting = False
         if along:
-            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving along the '
-                        "leader's trail to (%.2f, %.2f), then where it was heading, then to "
-                        'room %s' % (how, self._via.x, self._via.y, self.last_room.room))
+            self._enter(EXPLORE, "%s: driving along the leader's trail to (%.2f, %.2f), then "
+                        'where it was heading, then to room %s'
+                        % (why, self._via.x, self._via.y, self.last_room.room))
             self._send(self._via, inputs.now, "explore along the leader's trail")
         elif self._via is not None:
-            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to (%.2f, %.2f), '
-                        'where the leader was heading, then to room %s'
-                        % (how, self._via.x, self._via.y, self.last_room.room))
+            self._enter(EXPLORE, '%s: driving to (%.2f, %.2f), where the leader was heading, '
+                        'then to room %s' % (why, self._via.x, self._via.y, self.last_room.room))
             self._send(self._via, inputs.now, 'explore where the leader was heading')
         else:
-            self._enter(EXPLORE, 'no marker after rotate&search (%s): driving to room %s'
-                        % (how, self.last_room.room))
+            self._enter(EXPLORE, '%s: driving to room %s' % (why, self.last_room.room))
             self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
 
