@@ -28,10 +28,12 @@ class Run:
         self.machine = FollowerMachine(FollowerParams(**params), start_time=0.0)
         self.nav = NAV_IDLE
         self.follower = Pose2D(0.0, 0.0, 0.0)
+        self.turn_clearance = None
 
     def step(self, now, leader=None, age=0.05, goal=KITCHEN, ended=False):
         stamp = None if leader is None else now - age
-        out = self.machine.step(Inputs(now, self.follower, leader, stamp, goal, ended, self.nav))
+        out = self.machine.step(Inputs(now, self.follower, leader, stamp, goal, ended, self.nav,
+                                       turn_clearance=self.turn_clearance))
         if of(out, CancelGoal):
             self.nav = NAV_IDLE
         if of(out, SendGoal):
@@ -174,6 +176,42 @@ def test_driving_it_turns_towards_a_near_leader_before_the_marker_leaves_the_ima
     far.step(1.0, Pose2D(3.0, 0.0, 0.0))
     out = settle(far, 1.1, Pose2D(3.0 * math.cos(0.6), 3.0 * math.sin(0.6), 0.0), ticks=8)
     assert not of(out, CancelGoal)                     # far: the goal turns it anyway
+
+
+def test_a_view_turn_without_room_to_turn_keeps_the_goal():
+    run = Run()
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    run.turn_clearance = 0.2                           # e.g. in a doorway
+    leader = Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0)
+    out = settle(run, 1.1, leader, ticks=20)
+    assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]
+    assert len(of(out, SendGoal)) <= 20 * 0.1 / 0.5 + 1       # min_goal_interval, no churn
+    run.turn_clearance = 0.5                           # through the door: room to turn
+    out = settle(run, 3.1, leader, ticks=3)
+    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
+
+
+def test_view_turn_pause_gives_way_to_a_leader_leaving_the_image():
+    def after_a_turn(bearing):
+        run = Run()
+        run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+        run.machine._turn_end = 1.05                   # a view turn has just ended
+        return settle(run, 1.1, Pose2D(1.5 * math.cos(bearing), 1.5 * math.sin(bearing), 0.0),
+                      ticks=8)
+    out = after_a_turn(0.5)                            # past view_limit, inside view_edge
+    assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]
+    out = after_a_turn(0.62)                           # past view_edge: about to leave it
+    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
+
+
+def test_at_the_goals_distance_it_turns_before_the_leader_leaves_the_image():
+    run = Run()
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    assert run.nav == NAV_ACTIVE
+    out = settle(run, 1.1, Pose2D(0.85 * math.cos(0.3), 0.85 * math.sin(0.3), 0.0), ticks=5)
+    assert not of(out, CancelGoal)                     # in view: the goal is driven on
+    out = settle(run, 1.6, Pose2D(0.85 * math.cos(0.6), 0.85 * math.sin(0.6), 0.0), ticks=5)
+    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
 
 
 def test_short_loss_follows_the_prediction():

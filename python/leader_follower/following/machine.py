@@ -297,14 +297,24 @@ class FollowerMachine(SearchModes):
             self._turning = False
             self._out.append(Velocity(-p.backoff_speed if backing else 0.0, turn))
             return
+        error = viewing.bearing_error(follower, leader)
+        # with no room to turn in place the goal is kept: cancelling it would only be sent
+        # again next tick, and driving on along the trail leads to room
+        can_turn = not self._turn_blocked(inputs)
         if gap <= p.following_distance + p.goal_displacement:
-            if inputs.nav != NAV_ACTIVE:
+            # at the goal's distance: face the leader when standing, and before it leaves
+            # the image when the last stretch of a goal is still being driven
+            if inputs.nav != NAV_ACTIVE or (can_turn and viewing.needs_turn(error, p.view_limit)):
+                if inputs.nav == NAV_ACTIVE:
+                    self._cancel(inputs.nav, 'turning towards the leader near the goal')
                 self._face(inputs, leader, p.face_tolerance)
             return
-        paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
-        if gap <= p.view_turn_distance and (self._turning or (
-                not paused and viewing.needs_turn(viewing.bearing_error(follower, leader),
-                                                  p.view_limit))):
+        # view_turn_pause keeps a turn and the drive after it from undoing each other, but
+        # not when the leader is about to leave the image
+        paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause \
+            and not viewing.needs_turn(error, p.view_edge)
+        if can_turn and gap <= p.view_turn_distance and (
+                self._turning or (not paused and viewing.needs_turn(error, p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
                 self._cancel(inputs.nav, 'turning towards the leader')
             if self._face(inputs, leader, p.view_limit):
