@@ -26,8 +26,6 @@ speed_lead: 0.0              # (s) a moving leader's goal is this x its speed cl
 view_limit: 0.45             # (rad) leader this far off the camera axis (half FOV 0.67) and
 view_turn_distance: 1.6      #   within this distance: stop and turn towards it
 view_turn_pause: 2.0         # after such a turn, none for this long (no turn/drive livelock)
-view_edge: 0.55              # (rad) ... except for a leader this far off the axis (about to
-                             #   leave the image: half FOV 0.67 less the marker's half width)
 face_tolerance: 0.2          # (rad) standing still: face the leader to within this
 turn_gain: 1.5               # (1/s) turn rate per rad of bearing error
 max_turn_speed: 1.2          # (rad/s) at most 1.82 (the Waffle)

@@ -191,16 +191,13 @@ def test_a_view_turn_without_room_to_turn_keeps_the_goal():
     assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
 
 
-def test_view_turn_pause_gives_way_to_a_leader_leaving_the_image():
-    def after_a_turn(bearing):
-        run = Run()
-        run.step(1.0, Pose2D(1.5, 0.0, 0.0))
-        run.machine._turn_end = 1.05                   # a view turn has just ended
-        return settle(run, 1.1, Pose2D(1.5 * math.cos(bearing), 1.5 * math.sin(bearing), 0.0),
-                      ticks=8)
-    out = after_a_turn(0.5)                            # past view_limit, inside view_edge
+def test_no_view_turn_within_view_turn_pause():
+    run = Run()
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    run.machine._turn_end = 1.05                       # a view turn has just ended
+    out = settle(run, 1.1, Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0), ticks=8)
     assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]
-    out = after_a_turn(0.62)                           # past view_edge: about to leave it
+    out = settle(run, 3.1, Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0), ticks=3)
     assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
 
 

@@ -309,10 +309,10 @@ class FollowerMachine(SearchModes):
                     self._cancel(inputs.nav, 'turning towards the leader near the goal')
                 self._face(inputs, leader, p.face_tolerance)
             return
-        # view_turn_pause keeps a turn and the drive after it from undoing each other, but
-        # not when the leader is about to leave the image
-        paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause \
-            and not viewing.needs_turn(error, p.view_edge)
+        # view_turn_pause keeps a turn and move_base's turn onto the path after it from
+        # undoing each other (round a corner the two point different ways): the tracker's
+        # prediction and the trail carry the follower through the short loss meanwhile
+        paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
         if can_turn and gap <= p.view_turn_distance and (
                 self._turning or (not paused and viewing.needs_turn(error, p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:

@@ -44,7 +44,6 @@ class FollowerParams:
     view_limit: float = 0.45            # rad off the camera axis: turn towards the leader
     view_turn_distance: float = 1.6     # m, such turns only when the leader is this close
     view_turn_pause: float = 2.0        # s (sim) after one such turn before the next
-    view_edge: float = 0.55             # rad off the axis: leaving the image, turn even then
     face_tolerance: float = 0.2         # rad, standing still: face the leader to within this
     turn_gain: float = 1.5              # 1/s, turn rate per rad of bearing error
     max_turn_speed: float = 1.2         # rad/s
@@ -95,9 +94,6 @@ class FollowerParams:
             if getattr(self, name) <= 0:
                 raise ValueError('%s: ~%s = %r must be positive'
                                  % (where, name, getattr(self, name)))
-        if self.view_edge < self.view_limit:
-            raise ValueError('%s: ~view_edge (%r) must be >= ~view_limit (%r)'
-                             % (where, self.view_edge, self.view_limit))
         for name in ('predict_limit', 'give_way_watch'):
             if getattr(self, name) > self.lost_timeout:
                 raise ValueError('%s: ~%s (%r) must be <= ~lost_timeout (%r)'
