@@ -76,6 +76,14 @@ laser_likelihood_max_dist: 2.0
 # likelihood field takes unknown cells for free space).
 # laser_unknown_is_obstacle: true
 
+# An addition to amcl (absent from its files, so they load as before): a max-range return
+# (nothing within range) says the map is free all along the beam, so the likelihood field
+# weighs a particle whose beam would meet an obstacle first as if the return had been at it
+# (docs/localization.md, "Max-range returns"). amcl's likelihood field skips such returns,
+# which pushes the estimate past every corner and doorway towards where more beams would
+# miss the walls (u_turn_loop's corridors, open_hall). Default false (amcl's model).
+laser_max_range_free: true
+
 # --- odometry model ---
 # diff (differential drive, sample_motion_model_odometry), the only one here. amcl default diff.
 odom_model_type: diff

@@ -34,6 +34,18 @@ LaserModel::LaserModel(const OccupancyMap& map, const LaserModelParams& params)
   }
   const double d = params.likelihood_max_dist;
   hit_likelihood_outside_ = params.z_hit * std::exp(-d * d / denominator);
+  if (!params.max_range_free) return;
+  // A max-range beam's end point inside an obstacle: the beam went through it, by about the
+  // end point's distance to the obstacle's surface (the field grows inside a solid block).
+  // Free cells (and unknown ones that are no obstacle) give no penalty.
+  max_range_likelihood_.assign(hit_likelihood_.size(), static_cast<float>(params.z_hit));
+  for (int cy = 0; cy < map.height; ++cy)
+    for (int cx = 0; cx < map.width; ++cx) {
+      const int8_t cell = map.at(cx, cy);
+      const size_t i = static_cast<size_t>(cy) * map.width + cx;
+      if (cell > 50 || (params.unknown_is_obstacle && cell < 0))
+        max_range_likelihood_[i] = hit_likelihood_[i];
+    }
 }
 
 std::vector<LaserModel::Beam> LaserModel::selectBeams(const LaserScan& scan,
@@ -48,8 +60,10 @@ std::vector<LaserModel::Beam> LaserModel::selectBeams(const LaserScan& scan,
   for (int i = 0; i < count; i += step) {
     double range = scan.ranges[i];
     if (std::isnan(range)) continue;
+    const bool free_to_max = range >= *max_range;
     if (range <= min_range) range = *max_range;  // amcl reads too-short returns as max range
-    beams.push_back({std::min(range, *max_range), scan.angle_min + i * scan.angle_increment});
+    beams.push_back(
+        {std::min(range, *max_range), scan.angle_min + i * scan.angle_increment, free_to_max});
   }
   return beams;
 }
@@ -65,19 +79,26 @@ double LaserModel::weigh(const LaserScan& scan, const Pose2D& laser_pose,
 
 double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double max_range,
                                         const Pose2D& laser_pose, ParticleSet* particles) const {
-  // Beam end points in the laser frame; returns at max range carry no end point.
-  std::vector<double> bx, by;
+  // Beam end points in the laser frame; returns at max range carry no end point, only (with
+  // max_range_free) the point at max range along them.
+  std::vector<double> bx, by, fx, fy;
   for (const Beam& beam : beams) {
-    if (beam.range >= max_range) continue;
-    bx.push_back(beam.range * std::cos(beam.angle));
-    by.push_back(beam.range * std::sin(beam.angle));
+    if (beam.range < max_range) {
+      bx.push_back(beam.range * std::cos(beam.angle));
+      by.push_back(beam.range * std::sin(beam.angle));
+    } else if (params_.max_range_free && beam.free_to_max) {
+      fx.push_back(max_range * std::cos(beam.angle));
+      fy.push_back(max_range * std::sin(beam.angle));
+    }
   }
-  const size_t n = bx.size();
+  const size_t n = bx.size(), nf = fx.size();
   const double random_term = params_.z_rand / max_range;
   const double inv_res = 1.0 / map_.resolution;
   const int width = map_.width, height = map_.height;
   const float* hit = hit_likelihood_.data();
+  const float* through = max_range_likelihood_.data();
   const double outside = hit_likelihood_outside_ + random_term;
+  const double free_pz = params_.z_hit + random_term, free_pz3 = free_pz * free_pz * free_pz;
   double total = 0.0;
   for (Particle& particle : *particles) {
     const Pose2D laser = toGridFrame(map_, composePose(particle.pose, laser_pose));
@@ -92,7 +113,22 @@ double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double m
                             : outside;
       p += pz * pz * pz;
     }
-    particle.weight *= p;
+    // A max-range beam whose point at max range lies inside an obstacle (or off the map,
+    // which is taken as solid) went through it: weighed as an end point that far off the
+    // obstacle's surface, counted as its shortfall from a free beam's (a term that every
+    // particle consistent with the scan shares would only dilute the end points' differences
+    // in amcl's sum).
+    double penalty = 0.0;
+    for (size_t i = 0; i < nf; ++i) {
+      const double gx = (laser.x + c * fx[i] - s * fy[i]) * inv_res;
+      const double gy = (laser.y + s * fx[i] + c * fy[i]) * inv_res;
+      const int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
+      const double pz = (cx >= 0 && cy >= 0 && cx < width && cy < height)
+                            ? through[static_cast<size_t>(cy) * width + cx] + random_term
+                            : outside;
+      penalty += free_pz3 - pz * pz * pz;
+    }
+    particle.weight *= std::max(1.0, p - penalty);
     total += particle.weight;
   }
   return total;

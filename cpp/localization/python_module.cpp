@@ -60,6 +60,8 @@ loc::AmclParams paramsFromKwargs(const py::kwargs& kwargs) {
       p.selective_resampling = item.second.cast<bool>();
     } else if (key == "laser_unknown_is_obstacle") {
       p.laser.unknown_is_obstacle = item.second.cast<bool>();
+    } else if (key == "laser_max_range_free") {
+      p.laser.max_range_free = item.second.cast<bool>();
     } else if (key == "laser_model_type") {
       p.laser.type = loc::laserModelTypeFromName(item.second.cast<std::string>());
     } else if (key == "odom_model_type") {

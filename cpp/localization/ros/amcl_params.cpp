@@ -95,6 +95,7 @@ AmclNodeParams readAmclParams(const ros::NodeHandle& nh, const ros::NodeHandle& 
   r.number("laser_sigma_hit", &f.laser.sigma_hit);
   r.number("laser_lambda_short", &f.laser.lambda_short);
   r.number("laser_likelihood_max_dist", &f.laser.likelihood_max_dist);
+  r.flag("laser_max_range_free", &f.laser.max_range_free);
   const bool has_unknown_is_obstacle =
       r.flag("laser_unknown_is_obstacle", &f.laser.unknown_is_obstacle);
   std::string odom_model = "diff";

@@ -174,3 +174,28 @@ TEST(LaserModel, ModelTypeNames) {
   EXPECT_EQ(loc::laserModelTypeFromName("beam"), loc::LaserModelType::kBeam);
   EXPECT_THROW(loc::laserModelTypeFromName("likelihood_field_prob"), std::invalid_argument);
 }
+
+// A corridor 1.8 m wide ending in a solid block 3.6 m ahead of the robot, just out of the
+// laser's range: the beams along the corridor return max range. amcl's likelihood field
+// takes an estimate 0.3 m ahead for as good as the truth (its end points all lie on the
+// side walls); with max_range_free those beams' points at max range lie 0.2 m inside the
+// block for it, and weigh it down.
+TEST(LaserModel, MaxRangeReturnsPenaliseASolidBlockTheBeamWentInto) {
+  OccupancyMap map = gridWithBlock(400, 40, 0.05, 0, 0, 0, 0, OccupancyMap::kOccupied);
+  fillWhere(
+      &map, [](double x, double y) { return y < 0.1 || y > 1.9 || x < 0.1 || x > 12.0; },
+      OccupancyMap::kOccupied);
+  const Pose2D truth{8.4, 1.0, 0.0};
+  const loc::LaserScan scan = loc::test::castScan(map, truth, 360);
+  for (bool max_range_free : {false, true}) {
+    loc::LaserModelParams params = testModel(loc::LaserModelType::kLikelihoodField);
+    params.max_range_free = max_range_free;
+    const loc::LaserModel model(map, params);
+    loc::ParticleSet particles = {{truth, 1.0}, {{8.7, 1.0, 0.0}, 1.0}};
+    model.weigh(scan, Pose2D(), &particles);
+    if (max_range_free)
+      EXPECT_GT(particles[0].weight, 1.01 * particles[1].weight);
+    else
+      EXPECT_NEAR(particles[1].weight, particles[0].weight, 1e-6 * particles[0].weight);
+  }
+}

@@ -34,6 +34,14 @@ struct LaserModelParams {
   // laser stops at them). false: the likelihood field takes them for free space and the beam
   // model passes through them.
   bool unknown_is_obstacle = false;
+  // An addition to amcl (false: amcl's likelihood field, which skips max-range returns): a
+  // return at max range says that the beam passed through no obstacle, so a particle that
+  // puts the beam's point at max range inside one (a solid block, unknown cells that are
+  // obstacles, off the map) is weighed down by how deep it lies. Without it a solid corner
+  // pushes the estimate towards where more beams would pass it (amcl's likelihood field only
+  // penalises end points off a surface, never a surface where the laser saw none). One
+  // lookup per beam, as for an end point; a thin wall with free space behind goes unseen.
+  bool max_range_free = false;
 };
 
 // One scan, in the laser's frame: beam i at angle_min + i * angle_increment.
@@ -60,6 +68,7 @@ class LaserModel {
   struct Beam {
     double range;
     double angle;
+    bool free_to_max;  // a return at (or beyond) max range, not a too-short one
   };
   std::vector<Beam> selectBeams(const LaserScan& scan, double* max_range) const;
   double weighLikelihoodField(const std::vector<Beam>& beams, double max_range,
@@ -74,6 +83,10 @@ class LaserModel {
   // z_hit * exp(-d^2 / (2 sigma_hit^2)) per cell of the field, and its value off the map.
   std::vector<float> hit_likelihood_;
   double hit_likelihood_outside_ = 0.0;
+  // With max_range_free: z_hit * exp(-d^2 / (2 sigma_hit^2)) per obstacle cell, d its
+  // distance to the obstacle's surface, and z_hit per cell that is no obstacle (the
+  // likelihood of a max-range beam's point at max range, before z_rand's term).
+  std::vector<float> max_range_likelihood_;
 };
 
 }  // namespace localization
