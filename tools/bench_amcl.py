@@ -104,7 +104,7 @@ def main():
         platform.node(), cpu_model(), os.cpu_count(), os.getloadavg()[0],
         platform.python_version(), commit(REPO)))
     print(f'{len(samples) - 1} updates per row, {args.beams} beams, {args.world}, '
-          'max-range returns traced, CPU time of one thread')
+          'max-range returns checked, CPU time of one thread')
     print('%-17s %9s %8s %8s %8s' % ('model', 'particles', 'median', 'p95', 'mean'))
     rows = [('likelihood_field', n) for n in args.particles] + [('beam', 2000)]
     for model, particles in rows:
