@@ -13,6 +13,10 @@ Pose2D toGridFrame(const OccupancyMap& map, const Pose2D& pose) {
   return relativePose({map.origin_x, map.origin_y, map.origin_yaw}, pose);
 }
 
+// Depth into an obstacle, in cells, that a max-range beam's point at max range may lie at
+// without contradicting the return (the map's cells, the laser's noise).
+constexpr double kSurfaceCells = 1.5;
+
 }  // namespace
 
 LaserModelType laserModelTypeFromName(const std::string& name) {
@@ -35,16 +39,18 @@ LaserModel::LaserModel(const OccupancyMap& map, const LaserModelParams& params)
   const double d = params.likelihood_max_dist;
   hit_likelihood_outside_ = params.z_hit * std::exp(-d * d / denominator);
   if (!params.max_range_free) return;
-  // A max-range beam's end point inside an obstacle: the beam went through it, by about the
-  // end point's distance to the obstacle's surface (the field grows inside a solid block).
-  // Free cells (and unknown ones that are no obstacle) give no penalty.
+  // A max-range beam's point at max range inside an obstacle, deeper than its surface's
+  // cells: the beam went through it and its return fell short, by more than that depth
+  // (which is the shortfall times the sine of the beam's angle to the surface): a miss. Free
+  // cells, unknown ones that are no obstacle and an obstacle's outer cells: no penalty.
   max_range_likelihood_.assign(hit_likelihood_.size(), static_cast<float>(params.z_hit));
   for (int cy = 0; cy < map.height; ++cy)
     for (int cx = 0; cx < map.width; ++cx) {
       const int8_t cell = map.at(cx, cy);
       const size_t i = static_cast<size_t>(cy) * map.width + cx;
-      if (cell > 50 || (params.unknown_is_obstacle && cell < 0))
-        max_range_likelihood_[i] = hit_likelihood_[i];
+      if ((cell > 50 || (params.unknown_is_obstacle && cell < 0)) &&
+          field_.data()[i] > kSurfaceCells * map.resolution)
+        max_range_likelihood_[i] = 0.0f;
     }
 }
 
@@ -114,10 +120,9 @@ double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double m
       p += pz * pz * pz;
     }
     // A max-range beam whose point at max range lies inside an obstacle (or off the map,
-    // which is taken as solid) went through it: weighed as an end point that far off the
-    // obstacle's surface, counted as its shortfall from a free beam's (a term that every
-    // particle consistent with the scan shares would only dilute the end points' differences
-    // in amcl's sum).
+    // which is taken as solid) went through it: a miss, counted as its shortfall from a free
+    // beam's likelihood (a term that every particle consistent with the scan shares would
+    // only dilute the end points' differences in amcl's sum).
     double penalty = 0.0;
     for (size_t i = 0; i < nf; ++i) {
       const double gx = (laser.x + c * fx[i] - s * fy[i]) * inv_res;

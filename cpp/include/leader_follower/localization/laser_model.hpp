@@ -37,10 +37,11 @@ struct LaserModelParams {
   // An addition to amcl (false: amcl's likelihood field, which skips max-range returns): a
   // return at max range says that the beam passed through no obstacle, so a particle that
   // puts the beam's point at max range inside one (a solid block, unknown cells that are
-  // obstacles, off the map) is weighed down by how deep it lies. Without it a solid corner
-  // pushes the estimate towards where more beams would pass it (amcl's likelihood field only
-  // penalises end points off a surface, never a surface where the laser saw none). One
-  // lookup per beam, as for an end point; a thin wall with free space behind goes unseen.
+  // obstacles, off the map), deeper than its surface's cells, counts it as a miss. Without
+  // it a solid block pushes the estimate towards where more beams would miss it (amcl's
+  // likelihood field only penalises end points off a surface, never a surface where the
+  // laser saw none). One lookup per beam, as for an end point; a thin wall with free space
+  // behind goes unseen.
   bool max_range_free = false;
 };
 
@@ -83,9 +84,8 @@ class LaserModel {
   // z_hit * exp(-d^2 / (2 sigma_hit^2)) per cell of the field, and its value off the map.
   std::vector<float> hit_likelihood_;
   double hit_likelihood_outside_ = 0.0;
-  // With max_range_free: z_hit * exp(-d^2 / (2 sigma_hit^2)) per obstacle cell, d its
-  // distance to the obstacle's surface, and z_hit per cell that is no obstacle (the
-  // likelihood of a max-range beam's point at max range, before z_rand's term).
+  // With max_range_free: the likelihood of a max-range beam's point at max range per cell,
+  // before z_rand's term: 0 inside an obstacle, deeper than its surface's cells; else z_hit.
   std::vector<float> max_range_likelihood_;
 };
 
