@@ -77,11 +77,12 @@ laser_likelihood_max_dist: 2.0
 # laser_unknown_is_obstacle: true
 
 # An addition to amcl (absent from its files, so they load as before): a max-range return
-# (nothing within range) says the map is free all along the beam, so the likelihood field
-# weighs a particle whose beam would meet an obstacle first as if the return had been at it
-# (docs/localization.md, "Max-range returns"). amcl's likelihood field skips such returns,
-# which pushes the estimate past every corner and doorway towards where more beams would
-# miss the walls (u_turn_loop's corridors, open_hall). Default false (amcl's model).
+# (nothing within range) says the beam passed through no obstacle, so the likelihood field
+# counts it as a miss for a particle that puts its point at max range inside an obstacle
+# (deeper than the surface's cells) or off the map (docs/localization.md, "Max-range
+# returns"). amcl's likelihood field skips such returns, so a solid block or the map's solid
+# outside only ever pushes the estimate one way (u_turn_loop's corridors, open_hall, the
+# office's). Default false (amcl's model).
 laser_max_range_free: true
 
 # --- odometry model ---
