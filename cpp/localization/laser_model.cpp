@@ -43,14 +43,14 @@ LaserModel::LaserModel(const OccupancyMap& map, const LaserModelParams& params)
   // cells: the beam went through it and its return fell short, by more than that depth
   // (which is the shortfall times the sine of the beam's angle to the surface): a miss. Free
   // cells, unknown ones that are no obstacle and an obstacle's outer cells: no penalty.
-  max_range_likelihood_.assign(hit_likelihood_.size(), static_cast<float>(params.z_hit));
+  inside_obstacle_.assign(hit_likelihood_.size(), 0);
   for (int cy = 0; cy < map.height; ++cy)
     for (int cx = 0; cx < map.width; ++cx) {
       const int8_t cell = map.at(cx, cy);
       const size_t i = static_cast<size_t>(cy) * map.width + cx;
       if ((cell > 50 || (params.unknown_is_obstacle && cell < 0)) &&
           field_.data()[i] > kSurfaceCells * map.resolution)
-        max_range_likelihood_[i] = 0.0f;
+        inside_obstacle_[i] = 1;
     }
 }
 
@@ -102,9 +102,10 @@ double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double m
   const double inv_res = 1.0 / map_.resolution;
   const int width = map_.width, height = map_.height;
   const float* hit = hit_likelihood_.data();
-  const float* through = max_range_likelihood_.data();
+  const uint8_t* inside = inside_obstacle_.data();
   const double outside = hit_likelihood_outside_ + random_term;
-  const double free_pz = params_.z_hit + random_term, free_pz3 = free_pz * free_pz * free_pz;
+  const double free_pz = params_.z_hit + random_term;
+  const double miss_penalty = free_pz * free_pz * free_pz - random_term * random_term * random_term;
   double total = 0.0;
   for (Particle& particle : *particles) {
     const Pose2D laser = toGridFrame(map_, composePose(particle.pose, laser_pose));
@@ -123,16 +124,16 @@ double LaserModel::weighLikelihoodField(const std::vector<Beam>& beams, double m
     // which is taken as solid) went through it: a miss, counted as its shortfall from a free
     // beam's likelihood (a term that every particle consistent with the scan shares would
     // only dilute the end points' differences in amcl's sum).
-    double penalty = 0.0;
+    int misses = 0;
     for (size_t i = 0; i < nf; ++i) {
       const double gx = (laser.x + c * fx[i] - s * fy[i]) * inv_res;
       const double gy = (laser.y + s * fx[i] + c * fy[i]) * inv_res;
       const int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
-      const double pz = (cx >= 0 && cy >= 0 && cx < width && cy < height)
-                            ? through[static_cast<size_t>(cy) * width + cx] + random_term
-                            : outside;
-      penalty += free_pz3 - pz * pz * pz;
+      misses += (cx >= 0 && cy >= 0 && cx < width && cy < height)
+                    ? inside[static_cast<size_t>(cy) * width + cx]
+                    : 1;
     }
+    const double penalty = misses * miss_penalty;
     particle.weight *= std::max(1.0, p - penalty);
     total += particle.weight;
   }

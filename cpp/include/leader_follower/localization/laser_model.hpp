@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,9 +85,9 @@ class LaserModel {
   // z_hit * exp(-d^2 / (2 sigma_hit^2)) per cell of the field, and its value off the map.
   std::vector<float> hit_likelihood_;
   double hit_likelihood_outside_ = 0.0;
-  // With max_range_free: the likelihood of a max-range beam's point at max range per cell,
-  // before z_rand's term: 0 inside an obstacle, deeper than its surface's cells; else z_hit.
-  std::vector<float> max_range_likelihood_;
+  // With max_range_free: 1 per cell inside an obstacle, deeper than its surface's cells,
+  // where a max-range beam's point at max range is a miss; else 0.
+  std::vector<uint8_t> inside_obstacle_;
 };
 
 }  // namespace localization
