@@ -76,6 +76,15 @@ laser_likelihood_max_dist: 2.0
 # likelihood field takes unknown cells for free space).
 # laser_unknown_is_obstacle: true
 
+# An addition to amcl (absent from its files, so they load as before): a max-range return
+# (nothing within range) says the beam passed through no obstacle, so the likelihood field
+# counts it as a miss for a particle that puts its point at max range inside an obstacle
+# (deeper than the surface's cells) or off the map (docs/localization.md, "Max-range
+# returns"). amcl's likelihood field skips such returns, so a solid block or the map's solid
+# outside only ever pushes the estimate one way (u_turn_loop's corridors, open_hall, the
+# office's). Default false (amcl's model).
+laser_max_range_free: true
+
 # --- odometry model ---
 # diff (differential drive, sample_motion_model_odometry), the only one here. amcl default diff.
 odom_model_type: diff
