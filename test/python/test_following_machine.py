@@ -211,6 +211,18 @@ def test_at_the_goals_distance_it_turns_before_the_leader_leaves_the_image():
     assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
 
 
+def test_after_the_tour_a_reached_goal_short_of_the_leader_gives_way_to_the_line_of_sight():
+    run = Run()
+    run.step(1.0, Pose2D(1.3, 0.0, 0.0))
+    run.machine.trail.points = [(0.6, 0.5), (1.0, 0.5), (1.3, 0.0)]   # round something
+    run.nav = NAV_ACTIVE
+    trail = of(run.step(1.6, Pose2D(1.3, 0.0, 0.0), ended=True), SendGoal)[-1].pose
+    assert trail.y == pytest.approx(0.5, abs=0.05)     # on the trail, beside the line
+    run.nav = NAV_SUCCEEDED                            # reached: still 1.3 m from the leader
+    goal = of(run.step(2.2, Pose2D(1.3, 0.0, 0.0), ended=True), SendGoal)[-1].pose
+    assert (goal.x, goal.y) == pytest.approx((0.5, 0.0), abs=0.02)
+
+
 def test_short_loss_follows_the_prediction():
     run = Run()
     _, t = drive(run, 1.0, 6.0)

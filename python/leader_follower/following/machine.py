@@ -325,6 +325,12 @@ class FollowerMachine(SearchModes):
         short = max(p.following_distance - p.speed_lead * self.tracker.speed(),
                     p.stop_distance + p.goal_displacement)
         goal = self.trail.goal(follower, leader, short, p.lookahead)
+        age = self.tracker.age(inputs.now)
+        if ended and inputs.nav == NAV_SUCCEEDED and age is not None and age <= p.freshness:
+            # after the tour a reached trail goal left the follower short of catch_up_distance
+            # (the trail winds there): sent again it would be reached again at once, for
+            # ever; the marker is in sight, so the line of sight to the standing leader is open
+            goal = geo.follow_goal(follower, leader, short, 'line_of_sight')
         if goal is None or geo.distance(goal, follower) < p.goal_displacement:
             return
         if self.last_goal is not None and self.last_goal_time is not None:
