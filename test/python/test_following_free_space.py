@@ -68,3 +68,38 @@ def test_a_goal_in_a_wall_moves_towards_the_follower_into_free_space():
     assert sent and all(space.clear(g.x, g.y, 0.25) for g in sent)
     assert 3.6 <= sent[0].x <= 3.76
     assert machine.last_goal.x > 4.5   # the machine's own goal, for its change checks
+
+
+def pillar_room():
+    """The corridor's free part with a pillar of radius 0.3 m at (2.5, 1.0)."""
+    space = corridor()
+    ys, xs = np.mgrid[0:40, 0:120]
+    pillar = np.hypot((xs + 0.5) * 0.05 - 2.5, (ys + 0.5) * 0.05 - 1.0) <= 0.3
+    space.free[pillar] = False
+    return space
+
+
+def test_nearest_clear_moves_a_spot_off_a_pillar_by_the_least():
+    space = pillar_room()
+    spot = space.nearest_clear(2.5, 1.4, 0.25, 0.3, towards=(2.0, 1.4))
+    assert spot is not None and space.clear(spot[0], spot[1], 0.25)
+    assert math.hypot(spot[0] - 2.5, spot[1] - 1.4) <= 0.25
+    assert space.nearest_clear(4.3, 1.0, 0.25, 0.3, towards=(1.0, 1.0)) is None   # in the wall
+
+
+def test_a_goal_beside_a_pillar_stays_beside_it_not_at_the_follower():
+    machine = FollowerMachine(FollowerParams(lookahead=10.0, speed_lead=0.0), start_time=0.0)
+    space = pillar_room()
+    # the follower south-west of the pillar, the leader seen beyond it: the goal
+    # following_distance short of the leader lies against the pillar's north side
+    follower, leader = Pose2D(2.0, 0.55, 0.0), Pose2D(3.1, 1.9, 0.0)
+    out = []
+    for k in range(15):
+        t = 0.1 * k
+        out += machine.step(Inputs(t, follower, leader, t - 0.05, None, False, NAV_IDLE,
+                                   1.0, 1.0, space))
+    wanted = machine.last_goal
+    sent = [c.pose for c in out if isinstance(c, SendGoal)]
+    assert sent and all(space.clear(g.x, g.y, 0.25) for g in sent)
+    assert math.hypot(sent[-1].x - wanted.x, sent[-1].y - wanted.y) <= 0.3 + 1e-6
+    assert math.hypot(sent[-1].x - follower.x, sent[-1].y - follower.y) > 0.5

@@ -28,6 +28,19 @@ class FreeSpace:
         near = np.hypot(cols[None, :], rows[:, None]) <= radius + 0.5 * res
         return bool(np.all(self.free[r0:r1 + 1, c0:c1 + 1][near]))
 
+    def nearest_clear(self, x, y, radius, max_shift, towards, step=0.05, directions=16):
+        """The spot within max_shift of (x, y) nearest to it whose disc of radius is clear,
+        of equally near ones the one nearest to towards (x, y); None when there is none."""
+        for k in range(1, int(max_shift / step + 1e-9) + 1):
+            shift = k * step
+            spots = [(x + shift * math.cos(a), y + shift * math.sin(a))
+                     for a in (2.0 * math.pi * i / directions for i in range(directions))]
+            spots.sort(key=lambda s: math.hypot(s[0] - towards[0], s[1] - towards[1]))
+            for spot in spots:
+                if self.clear(spot[0], spot[1], radius):
+                    return spot
+        return None
+
     def reach(self, x, y, heading, length, radius, step=0.05):
         """How far (m, at most length) a disc of radius can go from (x, y) along heading
         before it touches an obstacle, unknown space or the map's edge."""

@@ -38,6 +38,7 @@ from leader_follower.following.types import (
 from leader_follower.freshness import detection_age, is_fresh
 
 FREE_STEP = 0.05      # m, steps of a goal moved out of an obstacle towards the follower
+FREE_SHIFT = 0.3      # m, first a goal moves at most this far, to the nearest free spot
 
 
 class FollowerMachine(SearchModes):
@@ -135,11 +136,17 @@ class FollowerMachine(SearchModes):
         self.last_goal, self.last_goal_time = pose, now
 
     def _in_free_space(self, pose):
-        """A goal whose spot is not free on the map (a bad estimate of the leader put a
-        crumb in a wall) moves towards the follower until it is; as it is otherwise."""
+        """A goal whose spot is not free on the map moves to the nearest free spot within
+        FREE_SHIFT (beside a pillar: moved towards the follower it could end at the
+        follower), else towards the follower until it is free (a bad estimate of the leader
+        put a crumb in a wall); as it is otherwise."""
         space, follower = self._free_space, self._follower
         if space is None or follower is None or space.clear(pose.x, pose.y, SPOT_CLEARANCE):
             return pose
+        near = space.nearest_clear(pose.x, pose.y, SPOT_CLEARANCE, FREE_SHIFT,
+                                   (follower.x, follower.y))
+        if near is not None:
+            return pose._replace(x=near[0], y=near[1])
         gap = geo.distance(pose, follower)
         for k in range(1, int(gap / FREE_STEP) + 1):
             t = k * FREE_STEP / gap
