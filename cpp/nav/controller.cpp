@@ -58,10 +58,22 @@ Twist Controller::limit(Twist target, double dt) const {
           approach(last_.w, target.w, params_.acc_lim_theta * dt)};
 }
 
-Twist Controller::safe(const Pose2D& pose, const Twist& cmd) const {
+bool Controller::canStop(const Pose2D& pose, const Twist& cmd, double dt) const {
+  // Braking, the robot stops driving at once but still turns through w^2 / (2 acc_lim_theta)
+  // on the spot: wherever the arc is cut short (a cancelled goal, a blocked next step), that
+  // sweep must be clear too. Checked from one period on, as every later command is.
+  const double brake = cmd.w * cmd.w / (2.0 * params_.acc_lim_theta);
+  if (brake < 0.02) return true;
+  const Pose2D next = integrateUnicycle(pose, cmd, dt);
+  return check_.turnFree(pose, std::copysign(brake, cmd.w)) &&
+         check_.turnFree(next, std::copysign(brake, cmd.w));
+}
+
+Twist Controller::safe(const Pose2D& pose, const Twist& cmd, double dt) const {
   for (double scale : {1.0, 0.5, 0.25, 0.1}) {
     const Twist scaled{cmd.v * scale, cmd.w * scale};
-    if (check_.rolloutFree(pose, scaled, params_.sim_time)) return scaled;
+    if (check_.rolloutFree(pose, scaled, params_.sim_time) && canStop(pose, scaled, dt))
+      return scaled;
   }
   return {0.0, 0.0};
 }
@@ -88,7 +100,8 @@ Twist Controller::escape(const Pose2D& pose, const Point2D& target, double dt) c
       const double w =
           nw == 1 ? 0.0 : params_.max_vel_theta * (-1.0 + 2.0 * j / static_cast<double>(nw - 1));
       const Twist candidate = limit({v, w}, dt);
-      if (std::abs(candidate.v) < 1e-3 || !check_.rolloutFree(pose, candidate, params_.sim_time))
+      if (std::abs(candidate.v) < 1e-3 || !check_.rolloutFree(pose, candidate, params_.sim_time) ||
+          !canStop(pose, candidate, dt))
         continue;
       const Pose2D end = integrateUnicycle(pose, candidate, params_.sim_time);
       const Pose2D local = relativePose(end, {target.x, target.y, 0.0});
@@ -184,7 +197,7 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
   if (in_place) {
     cmd = turn(pose, turn_angle, dt);
   } else {
-    cmd = safe(pose, limit(target, dt));
+    cmd = safe(pose, limit(target, dt), dt);
   }
   const bool wanted = in_place || target.v != 0.0 || target.w != 0.0;
   // Neither the turn nor the plan's arc is clear: arc or back out instead.

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "box_map.hpp"
 #include "leader_follower/nav/controller.hpp"
+#include "leader_follower/nav/motion_check.hpp"
 #include "leader_follower/nav/ompl_planner.hpp"
 #include "leader_follower/nav/unicycle.hpp"
 
@@ -94,6 +96,37 @@ TEST(Controller, SlowsNearObstacles) {
   const double v_near = near_wall.compute(close, 1.0).cmd.v;
   EXPECT_GT(v_open, 0.2);
   EXPECT_LT(v_near, 0.8 * v_open);
+}
+
+TEST(Controller, EveryArcLeavesRoomToStopTurning) {
+  // Along the west wall, the plan turning sharply east: the rear corner swings towards the
+  // wall, and a stop anywhere on the arc still turns through w^2 / (2 acc_lim_theta).
+  const Costmap costmap(test::boxMap(), {});
+  const MotionCheck check(costmap);
+  ControllerParams params;
+  const double dt = 0.1;
+  int arcs = 0;
+  for (double x = 0.24; x <= 0.36; x += 0.02) {
+    for (double leg : {0.1, 0.3, 0.6}) {
+      Controller controller(costmap, params);
+      controller.setPlan(resamplePath({{x, 1.0}, {x, 1.0 + leg}, {2.0, 1.0 + leg}}, 0.05), 0.0);
+      Pose2D pose{x, 1.0, M_PI / 2};
+      if (costmap.footprintCollides(pose, false)) continue;
+      for (double t = 0.0; t < 30.0; t += dt) {
+        const ControlOutput out = controller.compute(pose, dt);
+        if (out.status == ControlStatus::kReached) break;
+        const double brake = out.cmd.w * out.cmd.w / (2.0 * params.acc_lim_theta);
+        if (out.cmd.v != 0.0 && brake > 0.02) {
+          ++arcs;
+          EXPECT_TRUE(check.turnFree(pose, std::copysign(brake, out.cmd.w)))
+              << "x " << x << " leg " << leg << " t " << t;
+        }
+        pose = integrateUnicycle(pose, out.cmd, dt);
+        ASSERT_FALSE(costmap.footprintCollides(pose, false)) << "x " << x << " t " << t;
+      }
+    }
+  }
+  EXPECT_GT(arcs, 10);
 }
 
 }  // namespace

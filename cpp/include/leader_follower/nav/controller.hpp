@@ -60,7 +60,8 @@ class Controller : public LocalPlanner {
   double updateProgress(const Pose2D& pose);
   Twist limit(Twist target, double dt) const;
   double turnRate(double error) const;
-  Twist safe(const Pose2D& pose, const Twist& cmd) const;
+  bool canStop(const Pose2D& pose, const Twist& cmd, double dt) const;
+  Twist safe(const Pose2D& pose, const Twist& cmd, double dt) const;
   // A turn on the spot through `angle` (signed), or the long way round; zero when neither
   // sweeps clear.
   Twist turn(const Pose2D& pose, double angle, double dt) const;
