@@ -5,7 +5,8 @@ Action ~robot/move_base; it turns towards the goal, drives straight, turns to th
 yaw and succeeds, commanding /<robot>/cmd_vel from tf map -> <robot>_tf/base_footprint at
 ~rate Hz of sim time. Like move_base it publishes cmd_vel only while it serves a goal
 (one zero twist when it stops); it stops short of the other robot ahead (~other) and
-aborts the goal when that lasts 10 s.
+aborts the goal when that lasts 10 s. While it serves no goal it forwards
+/<robot>/cmd_vel_request to cmd_vel, as move_base does (without its footprint check).
 """
 import math
 
@@ -40,10 +41,16 @@ class StandinMoveBase:
         self.server.register_goal_callback(self.on_goal)
         self.server.register_preempt_callback(self.on_preempt)
         self.server.start()
+        rospy.Subscriber('/%s/cmd_vel_request' % self.robot, Twist, self.on_request,
+                         queue_size=1)
         rospy.Timer(rospy.Duration(1.0 / rospy.get_param('~rate', 20.0)), self.control)
 
     def on_goal(self):
         self.goal = goal_pose2d(self.server.accept_new_goal())
+
+    def on_request(self, twist):
+        if self.goal is None or not self.server.is_active():
+            self.cmd_pub.publish(twist)
 
     def on_preempt(self):
         self.goal = None
