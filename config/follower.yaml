@@ -21,8 +21,11 @@ trail_reach: 0.35            # crumbs the follower came this close to are done
 trail_shortcut: 0.9          # and crumbs this close whose way along the trail is over 3x
                              #   longer (the leader turned back past the follower)
 lookahead: 2.0               # the goal at most this far along the trail from the follower
-speed_lead: 0.0              # (s) a moving leader's goal is this x its speed closer (move_base
-                             #   slows down near its goal; at least stop_distance + displacement)
+line_of_sight_clearance: 0.25  # marker in sight and the straight way to the goal this clear on
+                             #   the map: the goal on the line of sight, not the trail; 0: off
+speed_lead: 0.75             # (s) a leader in sight: the goal is following_distance short of
+                             #   where it will be this long from now (and the trail's goal
+                             #   this x its speed closer, at least stop_distance + displacement)
 view_limit: 0.45             # (rad) leader this far off the camera axis (half FOV 0.67) and
 view_turn_distance: 1.6      #   within this distance: stop and turn towards it
 view_turn_pause: 2.0         # after such a turn, none for this long (no turn/drive livelock)

@@ -103,3 +103,42 @@ def test_a_goal_beside_a_pillar_stays_beside_it_not_at_the_follower():
     assert sent and all(space.clear(g.x, g.y, 0.25) for g in sent)
     assert math.hypot(sent[-1].x - wanted.x, sent[-1].y - wanted.y) <= 0.3 + 1e-6
     assert math.hypot(sent[-1].x - follower.x, sent[-1].y - follower.y) > 0.5
+
+
+def corner_room(wall):
+    """An open 4 x 4 m room at 0.05 m/cell; with wall, a wall from (1.5, 0) to (1.5, 2.5)."""
+    cells = np.zeros((80, 80), dtype=int)
+    if wall:
+        cells[0:50, 28:32] = 100
+    return FreeSpace(cells, 0.05, 0.0, 0.0)
+
+
+def goals_round_the_corner(space):
+    """The leader seen driving north past x = 2.5, then west at y = 3.2; the follower at
+    (0.8, 1.0), where its view of the leader passes south of the wall's end."""
+    machine = FollowerMachine(FollowerParams(lookahead=10.0, speed_lead=0.0), start_time=0.0)
+    follower, out, t = Pose2D(0.8, 1.0, 1.2), [], 0.0
+    path = [(2.5, 0.4 + 0.2 * k) for k in range(15)] + [(2.5 - 0.2 * k, 3.2) for k in range(1, 5)]
+    for x, y in path:
+        heading = math.pi / 2 if x == 2.5 else math.pi
+        for _ in range(10):
+            out += machine.step(Inputs(t, follower, Pose2D(x, y, heading), t - 0.05, None,
+                                       False, NAV_IDLE, 1.0, 1.0, space))
+            t += 0.1
+    return follower, Pose2D(*path[-1], math.pi), [c.pose for c in out if isinstance(c, SendGoal)]
+
+
+def test_with_the_straight_way_clear_the_goal_is_on_the_line_of_sight():
+    follower, leader, sent = goals_round_the_corner(corner_room(wall=False))
+    goal = sent[-1]
+    cross = (leader.x - follower.x) * (goal.y - follower.y) - \
+        (leader.y - follower.y) * (goal.x - follower.x)
+    assert abs(cross) / math.hypot(leader.x - follower.x, leader.y - follower.y) < 0.05
+    assert math.isclose(math.hypot(goal.x - leader.x, goal.y - leader.y), 0.8, abs_tol=0.05)
+
+
+def test_with_a_wall_in_the_way_the_goal_stays_on_the_trail():
+    follower, leader, sent = goals_round_the_corner(corner_room(wall=True))
+    goal = sent[-1]
+    # along the trail: on its northbound leg at x = 2.5 or its westbound one at y = 3.2
+    assert math.isclose(goal.x, 2.5, abs_tol=0.1) or math.isclose(goal.y, 3.2, abs_tol=0.1)

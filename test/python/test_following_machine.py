@@ -50,8 +50,9 @@ def test_no_goal_within_following_distance_and_rate_limited():
     assert of(run.step(2.6, Pose2D(3.3, 0, 0)), SendGoal)
 
 
-def test_a_moving_leader_gets_a_closer_goal():
-    for lead, short in ((0.25, 0.8 - 0.25 * 0.2), (10.0, 0.5 + 0.2)):   # bounded below
+def test_a_moving_leader_gets_a_goal_short_of_where_it_will_be():
+    # speed_lead ahead, at most predict_limit (1.5 s) after the image
+    for lead, short in ((0.25, 0.8 - 0.25 * 0.2), (10.0, 0.8 - (1.5 - 0.05) * 0.2)):
         run = Run(speed_lead=lead)
         _, t = drive(run, 1.0, 8.0)
         assert run.machine.tracker.speed() == pytest.approx(0.2, abs=0.02)
@@ -59,6 +60,36 @@ def test_a_moving_leader_gets_a_closer_goal():
         goal = of(run.step(t + 0.5, Pose2D(2.0 + 0.2 * (t + 0.5 - 1.0), 0.0, 0.0)), SendGoal)
         leader = run.machine.tracker.estimate(t + 0.5)
         assert leader.x - goal[0].pose.x == pytest.approx(short, abs=0.05)
+
+
+def test_it_sets_off_after_a_leader_driving_away_before_it_is_following_distance_off():
+    sent = {}
+    for lead in (0.0, 1.5):
+        run = Run(speed_lead=lead)
+        t, sent[lead] = 1.0, []
+        while t < 8.0:              # the leader drives off at 0.2 m/s, 0.85 m ahead
+            leader = Pose2D(2.0 + 0.2 * (t - 1.0), 0.0, 0.0)
+            run.follower = Pose2D(leader.x - 0.85, 0.0, 0.0)
+            sent[lead] += [g.pose.x - run.follower.x for g in of(run.step(t, leader), SendGoal)]
+            if run.nav == NAV_ACTIVE:
+                run.nav = NAV_SUCCEEDED
+            t += 0.1
+    assert not sent[0.0]            # within following_distance + goal_displacement
+    # where the leader will be 1.5 s on, less following_distance: 0.35 m ahead of the follower
+    assert len(sent[1.5]) >= 5 and sent[1.5][-1] == pytest.approx(0.85 + 0.3 - 0.8, abs=0.05)
+
+
+def test_a_goal_still_driven_nearer_than_stop_distance_and_displacement_is_cancelled():
+    run = Run(stop_distance=0.65, backoff_distance=0.6, goal_displacement=0.1)
+    run.follower = Pose2D(2.28, 0.0, 0.0)       # 0.72 m from the leader, which stopped
+    run.nav = NAV_ACTIVE
+    out = settle(run, 1.0, Pose2D(3.0, 0.0, 0.0), ticks=3)
+    cancels = of(out, CancelGoal)
+    assert cancels and 'near the leader (0.72 m)' in cancels[0].reason
+    run = Run(stop_distance=0.65, backoff_distance=0.6, goal_displacement=0.1)
+    run.follower = Pose2D(2.2, 0.0, 0.0)        # 0.8 m: the goal is driven on
+    run.nav = NAV_ACTIVE
+    assert not of(settle(run, 1.0, Pose2D(3.0, 0.0, 0.0), ticks=3), CancelGoal)
 
 
 def test_outlier_detection_sends_no_goal():

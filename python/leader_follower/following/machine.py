@@ -26,6 +26,8 @@ A fresh detection returns to detect_follow from any mode at once. step() never b
 time comes in with the inputs, so a unit test drives it with a fake clock.
 """
 
+import math
+
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
 from leader_follower.following.give_way import GiveWay, drop_passed, extrapolate
@@ -308,12 +310,23 @@ class FollowerMachine(SearchModes):
         # with no room to turn in place the goal is kept: cancelling it would only be sent
         # again next tick, and driving on along the trail leads to room
         can_turn = not self._turn_blocked(inputs)
-        if gap <= p.following_distance + p.goal_displacement:
+        age = self.tracker.age(inputs.now)
+        in_sight = age is not None and age <= p.freshness
+        # where a leader in sight will be speed_lead from now: the follower sets off after
+        # one that drives away before it is farther than following_distance, and a goal
+        # that far ahead is not reached (and stopped at) again and again on the way
+        ahead = self.tracker.estimate(inputs.now + p.speed_lead) if in_sight else leader
+        if geo.distance(follower, ahead) <= p.following_distance + p.goal_displacement:
             # at the goal's distance: face the leader when standing, and before it leaves
-            # the image when the last stretch of a goal is still being driven
-            if inputs.nav != NAV_ACTIVE or (can_turn and viewing.needs_turn(error, p.view_limit)):
+            # the image when the last stretch of a goal is still being driven; a goal taken
+            # ahead of a leader that has stopped since ends the drive near stop_distance,
+            # where the marker's top leaves the image: stop short of that
+            near = gap < p.stop_distance + p.goal_displacement
+            if inputs.nav != NAV_ACTIVE or near or (
+                    can_turn and viewing.needs_turn(error, p.view_limit)):
                 if inputs.nav == NAV_ACTIVE:
-                    self._cancel(inputs.nav, 'turning towards the leader near the goal')
+                    self._cancel(inputs.nav, 'near the leader (%.2f m): standing, facing it'
+                                 % gap if near else 'turning towards the leader near the goal')
                 self._face(inputs, leader, p.face_tolerance)
             return
         # view_turn_pause keeps a turn and move_base's turn onto the path after it from
@@ -329,15 +342,16 @@ class FollowerMachine(SearchModes):
         elif self._turning:
             self._out.append(Velocity(0.0, 0.0))
             self._turning = False
-        short = max(p.following_distance - p.speed_lead * self.tracker.speed(),
-                    p.stop_distance + p.goal_displacement)
-        goal = self.trail.goal(follower, leader, short, p.lookahead)
-        age = self.tracker.age(inputs.now)
+        goal = self.trail.goal(follower, ahead, p.following_distance, p.lookahead)
+        if in_sight and self._straight_way_clear(follower, ahead, p.following_distance):
+            # the trail's corners only matter where the leader can go out of sight: with the
+            # way open, its bends would turn the follower away from the leader in view
+            goal = geo.follow_goal(follower, ahead, p.following_distance, 'line_of_sight')
         if ended and inputs.nav == NAV_SUCCEEDED and age is not None and age <= p.freshness:
             # after the tour a reached trail goal left the follower short of catch_up_distance
             # (the trail winds there): sent again it would be reached again at once, for
             # ever; the marker is in sight, so the line of sight to the standing leader is open
-            goal = geo.follow_goal(follower, leader, short, 'line_of_sight')
+            goal = geo.follow_goal(follower, leader, p.following_distance, 'line_of_sight')
         if goal is None or geo.distance(goal, follower) < p.goal_displacement:
             return
         if self.last_goal is not None and self.last_goal_time is not None:
@@ -352,6 +366,17 @@ class FollowerMachine(SearchModes):
                 return
         self._send(goal, inputs.now, 'leader at (%.2f, %.2f), %.2f m away'
                    % (leader.x, leader.y, gap))
+
+    def _straight_way_clear(self, follower, leader, short):
+        """The straight way from the follower to short of the leader is clear on the map by
+        line_of_sight_clearance."""
+        space, clearance = self._free_space, self.params.line_of_sight_clearance
+        length = geo.distance(follower, leader) - short
+        if space is None or clearance <= 0.0 or length <= 0.0:
+            return False
+        heading = math.atan2(leader.y - follower.y, leader.x - follower.x)
+        return space.reach(follower.x, follower.y, heading, length, clearance) >= \
+            length - FREE_STEP
 
     def _lost(self, inputs):
         p = self.params

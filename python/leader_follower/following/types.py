@@ -40,6 +40,9 @@ class FollowerParams:
     trail_shortcut: float = 0.9         # m, a crumb this close whose way along the trail is
     #                                     over 3x longer (the leader came back past): done too
     lookahead: float = 2.0              # m along the trail, the farthest goal from the follower
+    line_of_sight_clearance: float = 0.25  # m: marker in sight and the straight way to the
+    #                                     goal this clear on the map: the goal on the line of
+    #                                     sight, not along the trail; 0: the trail always
     speed_lead: float = 1.5             # s: a moving leader's goal is this x its speed closer
     view_limit: float = 0.45            # rad off the camera axis: turn towards the leader
     view_turn_distance: float = 1.6     # m, such turns only when the leader is this close
