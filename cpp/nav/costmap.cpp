@@ -232,9 +232,9 @@ void Costmap::recomputeLaserDistance() {
   }
 }
 
-bool Costmap::footprintCollides(const Pose2D& pose, bool padded) const {
+bool Costmap::footprintCollides(const Pose2D& pose, double padding_scale) const {
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const double scan_padding = padded ? params_.scan_padding : 0.0;
+  const double scan_padding = padding_scale * params_.scan_padding;
   const double reach = circumscribed_radius_ + scan_padding;
   for (const Point2D& p : scan_points_) {
     const double dx = p.x - pose.x, dy = p.y - pose.y;
@@ -248,7 +248,7 @@ bool Costmap::footprintCollides(const Pose2D& pose, bool padded) const {
           scan_padding)
         return true;
   }
-  const float padding = padded ? static_cast<float>(params_.footprint_padding) : 0.0f;
+  const float padding = static_cast<float>(padding_scale * params_.footprint_padding);
   const float d = distanceAt(pose.x, pose.y);
   if (d >= circumscribed_radius_ + padding + map_.resolution) return false;
   for (const Point2D& p : footprint_samples_) {

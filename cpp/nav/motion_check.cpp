@@ -8,8 +8,16 @@ namespace leader_follower {
 namespace nav {
 
 bool MotionCheck::rolloutFree(const Pose2D& start, const Twist& cmd, double horizon) const {
-  const bool padded = !costmap_.footprintCollides(start, true);
-  if (!padded && costmap_.footprintCollides(start, false)) return false;
+  // A robot that already stands within the paddings of something may move, but keeps the
+  // largest part of them it still has (so it gets away without coming any nearer).
+  double padding = -1.0;
+  for (double scale : {1.0, 0.5, 0.25, 0.0}) {
+    if (!costmap_.footprintCollides(start, scale)) {
+      padding = scale;
+      break;
+    }
+  }
+  if (padding < 0.0) return false;
   // Steps short enough that the footprint never moves more than half a cell between checks.
   const double speed = std::abs(cmd.v) + std::abs(cmd.w) * costmap_.circumscribedRadius();
   if (speed < 1e-6) return true;
@@ -21,7 +29,7 @@ bool MotionCheck::rolloutFree(const Pose2D& start, const Twist& cmd, double hori
     pose.x += cmd.v * std::cos(pose.theta + 0.5 * cmd.w * dt) * dt;
     pose.y += cmd.v * std::sin(pose.theta + 0.5 * cmd.w * dt) * dt;
     pose.theta = normalizeAngle(pose.theta + cmd.w * dt);
-    if (costmap_.footprintCollides(pose, padded)) return false;
+    if (costmap_.footprintCollides(pose, padding)) return false;
   }
   return true;
 }

@@ -67,6 +67,20 @@ TEST(MotionCheck, TheLatestScanIsAnObstacleAndRecoveryClearingForgetsIt) {
   EXPECT_DOUBLE_EQ(check.filter(robot, {0.2, 0.0}, 1.0, &reason).v, 0.2);
 }
 
+TEST(MotionCheck, WithinTheScanPaddingTheRobotKeepsWhatItHasLeft) {
+  Costmap costmap(boxMap(), {});
+  const MotionCheck check(costmap);
+  // A return 0.015 m ahead of the front edge (in the next cell): inside scan_padding
+  // (0.02 m), clear of the bare footprint. The robot may back away but not creep the last
+  // 0.015 m to it.
+  const Pose2D robot{2.101 - 0.015 - 0.077, 2.0, 0.0};
+  costmap.updateLaser({robot.x - 0.064, 2.0}, {{{2.101, 2.0}, true}});
+  ASSERT_TRUE(costmap.footprintCollides(robot, true));
+  ASSERT_FALSE(costmap.footprintCollides(robot, false));
+  EXPECT_FALSE(check.rolloutFree(robot, {0.01, 0.0}, 1.0));  // 0.01 m nearer
+  EXPECT_TRUE(check.rolloutFree(robot, {-0.05, 0.0}, 1.0));
+}
+
 TEST(Controller, BlockedTurnOnTheSpotArcsOutInstead) {
   const Costmap costmap(boxMap(), {});
   Controller controller(costmap, {});

@@ -103,7 +103,11 @@ class Costmap {
   // latest scan, or leaves the map.
   bool footprintCollides(const Pose2D& pose) const { return footprintCollides(pose, true); }
   // padded false: touching itself only (no footprint_padding, no scan_padding).
-  bool footprintCollides(const Pose2D& pose, bool padded) const;
+  bool footprintCollides(const Pose2D& pose, bool padded) const {
+    return footprintCollides(pose, padded ? 1.0 : 0.0);
+  }
+  // Both paddings times padding_scale (0..1).
+  bool footprintCollides(const Pose2D& pose, double padding_scale) const;
   // The returns of the latest scan (map frame), as updateLaser received them.
   const std::vector<Point2D>& scanPoints() const { return scan_points_; }
 
