@@ -342,12 +342,13 @@ class FollowerMachine(SearchModes):
         elif self._turning:
             self._out.append(Velocity(0.0, 0.0))
             self._turning = False
-        goal = self.trail.goal(follower, ahead, p.following_distance, p.lookahead)
         if in_sight and self._straight_way_clear(follower, ahead, p.following_distance):
             # the trail's corners only matter where the leader can go out of sight: with the
             # way open, its bends would turn the follower away from the leader in view
             goal = geo.follow_goal(follower, ahead, p.following_distance, 'line_of_sight')
-        if ended and inputs.nav == NAV_SUCCEEDED and age is not None and age <= p.freshness:
+        else:
+            goal = self.trail.goal(follower, ahead, p.following_distance, p.lookahead)
+        if ended and inputs.nav == NAV_SUCCEEDED and in_sight:
             # after the tour a reached trail goal left the follower short of catch_up_distance
             # (the trail winds there): sent again it would be reached again at once, for
             # ever; the marker is in sight, so the line of sight to the standing leader is open
