@@ -4,6 +4,10 @@
   <arg name="waypoint_file" default="$(find leader_follower)/config/waypoints/small_house.yaml"/>
   <arg name="spawn_marker" default="true"/>
   <arg name="start_delay" default="2.0"/>
+  <!-- Start the tour only once the follower (follower_frame in tf) is within
+       config/leader.yaml's start_distance, or after its start_timeout. -->
+  <arg name="wait_for_follower" default="false"/>
+  <arg name="follower_frame" default="follower_tf/base_footprint"/>
   <arg name="continue_after_abort" default="true"/>
   <!-- A leader that dies is started again and resumes its tour at the room it was driving
        to (its progress is kept in /leader/tour_progress; delete it to start over). -->
@@ -23,6 +27,7 @@
     <rosparam command="load" file="$(find leader_follower)/config/leader.yaml"/>
     <param name="waypoint_file" value="$(arg waypoint_file)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
+    <param if="$(arg wait_for_follower)" name="follower_frame" value="$(arg follower_frame)"/>
     <param name="continue_after_abort" value="$(arg continue_after_abort)"/>
   </node>
 </launch>

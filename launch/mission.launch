@@ -30,6 +30,9 @@
   <arg name="camera_effects" default="true"/>
   <arg name="following_distance" default="0.8"/>
   <arg name="heading_source" default="marker"/>
+  <!-- the leader starts its tour once the follower has come within config/leader.yaml's
+       start_distance (a follower that starts far behind closes up first) -->
+  <arg name="wait_for_follower" default="true"/>
   <!-- amcl: each robot localizes with its laser; ground_truth: the simulator publishes
        map -> odom exactly -->
   <arg name="localization" default="amcl"/>
@@ -87,6 +90,7 @@
 
   <include file="$(find leader_follower)/launch/leader.launch">
     <arg name="waypoint_file" value="$(arg waypoints)"/>
+    <arg name="wait_for_follower" value="$(arg wait_for_follower)"/>
   </include>
 
   <include file="$(find leader_follower)/launch/follower.launch">

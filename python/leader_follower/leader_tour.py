@@ -86,3 +86,21 @@ def run_tour(rooms, navigate, announce, log, continue_after_abort=True, is_shutd
     log('info', 'tour ended: %d of %d rooms reached%s'
         % (len(reached), len(rooms), (' (not reached: %s)' % ', '.join(failed)) if failed else ''))
     return reached, failed
+
+
+def wait_for_follower(distance, within, timeout, now, sleep, is_shutdown, period=0.1):
+    """Wait before the first room until the follower is `within` m: distance() gives the
+    leader-follower distance in m, or None while a pose is not known yet; now() and
+    sleep(s) are in sim time. Returns (close, last distance or None): close is False when
+    `timeout` s passed first (timeout <= 0: no limit) or on shutdown."""
+    deadline = now() + timeout
+    last = None
+    while not is_shutdown():
+        measured = distance()
+        last = measured if measured is not None else last
+        if last is not None and last <= within:
+            return True, last
+        if timeout > 0 and now() >= deadline:
+            return False, last
+        sleep(period)
+    return False, last

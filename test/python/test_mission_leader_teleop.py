@@ -3,7 +3,7 @@ import pytest
 from leader_follower._core import waffle
 
 from leader_follower.freshness import detection_age, is_fresh
-from leader_follower.leader_tour import TourProgress, run_tour
+from leader_follower.leader_tour import TourProgress, run_tour, wait_for_follower
 from leader_follower.teleop_keys import TeleopKeys
 from leader_follower.waypoints import Room
 
@@ -136,3 +136,35 @@ def test_teleop_keys_like_turtlebot3():
     assert keys.status() == 'currently: linear 0.00 m/s, angular 0.00 rad/s'
     with pytest.raises(ValueError, match='~max_linear = -1'):
         TeleopKeys(max_linear=-1)
+
+
+class SimClock:
+    def __init__(self):
+        self.t = 0.0
+
+    def now(self):
+        return self.t
+
+    def sleep(self, seconds):
+        self.t += seconds
+
+
+def test_the_tour_waits_until_the_follower_has_come_close():
+    clock = SimClock()
+
+    def distance():  # the follower's pose is unknown for 1 s, then it closes from 4 m at 0.25 m/s
+        return None if clock.t < 1.0 else 4.0 - 0.25 * (clock.t - 1.0)
+    close, last = wait_for_follower(distance, 1.2, 60.0, clock.now, clock.sleep, lambda: False)
+    assert close
+    assert last == pytest.approx(1.2, abs=0.03)
+    assert clock.t == pytest.approx(1.0 + 2.8 / 0.25, abs=0.11)
+
+
+def test_the_wait_for_the_follower_ends_at_its_timeout_or_shutdown():
+    clock = SimClock()
+    close, last = wait_for_follower(lambda: 3.0, 1.2, 5.0, clock.now, clock.sleep, lambda: False)
+    assert (close, last) == (False, 3.0)
+    assert clock.t == pytest.approx(5.0, abs=0.11)
+    close, last = wait_for_follower(lambda: None, 1.2, 0.0, clock.now, clock.sleep,
+                                    lambda: clock.t > 2.0)
+    assert (close, last) == (False, None)

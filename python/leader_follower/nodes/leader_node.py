@@ -1,11 +1,14 @@
 """leader: drives the leader to each room of the waypoint file and announces the tour."""
+import math
+
 import actionlib
 import rospy
+import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Pose, Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
-from leader_follower.leader_tour import TourProgress, run_tour
+from leader_follower.leader_tour import TourProgress, run_tour, wait_for_follower
 from leader_follower.msg import MissionState
 from leader_follower.nodes import lockstep
 from leader_follower.nodes.common import main_exit, private, required
@@ -29,6 +32,13 @@ class LeaderNode:
         self.server_timeout = private('server_timeout', 60.0, where)
         self.start_delay = private('start_delay', 2.0, where)
         self.exit_when_done = private('exit_when_done', False, where)
+        self.base_frame = private('base_frame', 'leader_tf/base_footprint', where)
+        self.follower_frame = private('follower_frame', '', where)
+        self.start_distance = private('start_distance', 1.2, where)
+        self.start_timeout = private('start_timeout', 60.0, where)
+        if self.follower_frame and not self.start_distance > 0:
+            raise ValueError('leader: ~start_distance = %r must be positive (m)'
+                             % self.start_distance)
         self.state_pub = rospy.Publisher('/leader/mission_state', MissionState, queue_size=1,
                                          latch=True)
         # ActionClient: SimpleActionClient races its own goal handle (logs 'not tracking').
@@ -47,12 +57,40 @@ class LeaderNode:
         resume = self.stored_progress()
         if resume is None:
             self.lockstep.sleep(max(self.start_delay, 0.0))
+            if self.follower_frame:
+                self.wait_for_follower()
         run_tour(self.rooms, self.navigate, self.announce, self.log, self.continue_after_abort,
                  rospy.is_shutdown, self.retries, resume, self.store_progress)
         self.lockstep.idle()
         if not self.exit_when_done and not rospy.is_shutdown():
             rospy.spin()  # keeps the latched end state available to late subscribers
         return 0
+
+    def wait_for_follower(self):
+        buffer = tf2_ros.Buffer()
+        listener = tf2_ros.TransformListener(buffer)
+
+        def distance():
+            try:
+                leader, follower = (buffer.lookup_transform(self.map_frame, frame, rospy.Time(0))
+                                    for frame in (self.base_frame, self.follower_frame))
+            except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                    tf2_ros.ExtrapolationException):
+                return None
+            a, b = leader.transform.translation, follower.transform.translation
+            return math.hypot(a.x - b.x, a.y - b.y)
+
+        rospy.loginfo('leader: waiting for %s to come within %.2f m', self.follower_frame,
+                      self.start_distance)
+        close, last = wait_for_follower(distance, self.start_distance, self.start_timeout,
+                                        rospy.get_time, self.lockstep.sleep, rospy.is_shutdown)
+        listener.unregister()
+        if close:
+            rospy.loginfo('leader: the follower is %.2f m away; starting the tour', last)
+        elif not rospy.is_shutdown():
+            where = 'not found in tf' if last is None else '%.2f m away' % last
+            rospy.logwarn('leader: %s is %s after %.0f s (sim time); starting the tour anyway',
+                          self.follower_frame, where, self.start_timeout)
 
     def stored_progress(self):
         """The progress a previous run of this node left on the parameter server (the node
