@@ -26,11 +26,13 @@ class Run:
         self.nav = NAV_IDLE
         self.follower = Pose2D(0.0, 0.0, 0.0)
         self.turn_clearance = None
+        self.turn_room = None
 
     def step(self, now, leader=None, age=0.05, goal=KITCHEN, ended=False):
         stamp = None if leader is None else now - age
         out = self.machine.step(Inputs(now, self.follower, leader, stamp, goal, ended, self.nav,
-                                       turn_clearance=self.turn_clearance))
+                                       turn_clearance=self.turn_clearance,
+                                       turn_room=self.turn_room))
         if of(out, CancelGoal):
             self.nav = NAV_IDLE
         if of(out, SendGoal):

@@ -358,3 +358,19 @@ def test_a_view_turn_without_room_to_turn_keeps_the_goal():
     run.turn_clearance = 0.5                           # through the door: room to turn
     out = settle(run, 3.1, leader, ticks=3)
     assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
+
+
+def test_a_view_turn_goes_by_the_swept_room_on_the_leaders_side():
+    leader = Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0)
+    # a return nearer than min_turn_clearance that the turn towards the leader sweeps past
+    run = Run()
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    run.turn_clearance, run.turn_room = 0.2, (math.pi, 0.1)
+    out = settle(run, 1.1, leader, ticks=3)
+    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
+    # the same return where the turn that way would sweep over it: the goal is kept
+    run = Run()
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    run.turn_clearance, run.turn_room = 0.2, (0.2, math.pi)
+    out = settle(run, 1.1, leader, ticks=20)
+    assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]

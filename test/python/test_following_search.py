@@ -60,6 +60,18 @@ def test_blocked_turn_skips_to_explore_and_blocked_rear_holds_still():
     assert of(out, Velocity) == [Velocity(-0.05, 0.0)]
 
 
+def test_search_turns_the_way_the_swept_room_allows_and_stops_where_it_runs_out():
+    run = Run()
+    run.turn_clearance, run.turn_room = 0.2, (0.1, math.pi)   # e.g. a door post on the left
+    out = run.step(3.5)
+    assert run.machine.mode == ROTATE_SEARCH
+    assert [v.angular for v in of(out, Velocity)] == [pytest.approx(-0.9)]
+    run.turn_room = (0.4, 0.2)                                 # turned until the post is near
+    out = run.step(3.6)
+    assert of(out, ModeChange)[0].mode == EXPLORE
+    assert not [v for v in of(out, Velocity) if v.angular]
+
+
 def test_startup_grace_then_search_towards_where_the_leader_was_heading():
     run = Run()
     assert not run.step(1.0)

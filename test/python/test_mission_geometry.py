@@ -6,6 +6,7 @@ import pytest
 
 from leader_follower import goal_geometry as geo
 from leader_follower._core import waffle
+from leader_follower.following import clearance
 from leader_follower.marker_layout import course_layout
 from leader_follower.transforms import (compose, inverse, normalize_angle, quaternion_from_euler,
                                         quaternion_from_matrix, quaternion_from_yaw,
@@ -157,7 +158,6 @@ def test_bearing_in_view_and_pose_from_transform():
 
 
 def test_scan_clearance_for_turning_and_backing():
-    from leader_follower.following import clearance
     ranges = [math.inf] * 360
     ranges[0] = 1.0      # 1 m straight ahead of the scanner
     ranges[180] = 0.40   # behind the scanner
@@ -180,3 +180,45 @@ def test_scan_clearance_for_turning_and_backing():
     assert clearance.front_clearance(empty) == math.inf
     assert clearance.nearest_x(points) == pytest.approx(laser_x, abs=1e-6)  # the left return
     assert clearance.nearest_x(empty) is None
+
+
+def test_turn_room_is_the_turn_the_swept_footprint_leaves_free_on_each_side():
+    # a return 0.2 m to the left of the centre, beside the robot's short front half: the
+    # front swings past it turning left (inside 0.165 m of the centre); turning right the rear
+    # corner (0.251 m) comes round to it
+    beside_front = np.array([[0.05, 0.20]])
+    left = clearance.turn_room(beside_front, 1.0)
+    right = clearance.turn_room(beside_front, -1.0)
+    assert left == pytest.approx(math.pi)
+    assert 0.3 < right < 1.2     # until the rear corner comes round
+    # the old rule refuses both: the return is nearer than min_turn_clearance (0.28 m)
+    assert clearance.turn_clearance(beside_front) < 0.28
+    # a return inside the grown footprint leaves no turn at all; none leaves the limit
+    touching = np.array([[0.0, 0.16]])
+    assert clearance.turn_room(touching, 1.0) == 0.0
+    assert clearance.turn_room(touching, -1.0) == 0.0
+    assert clearance.turn_room(np.empty((0, 2)), 1.0, limit=1.0) == 1.0
+    # beyond the circumscribed radius nothing is hit
+    assert clearance.turn_room(np.array([[0.0, 0.3]]), -1.0) == pytest.approx(math.pi)
+
+
+def test_turn_room_matches_a_brute_force_sweep_of_the_footprint():
+    rng = np.random.default_rng(3)
+    footprint = clearance.WAFFLE_FOOTPRINT
+    xs, ys = [p[0] for p in footprint], [p[1] for p in footprint]
+    for _ in range(40):
+        point = rng.uniform(-0.3, 0.3, size=(1, 2))
+        for direction in (1.0, -1.0):
+            room = clearance.turn_room(point, direction, margin=0.0, step=0.01)
+            swept = 0.0
+            for angle in np.arange(0.0, math.pi + 0.005, 0.01):
+                a = direction * angle
+                # the point in the turned robot's frame
+                x = math.cos(a) * point[0, 0] + math.sin(a) * point[0, 1]
+                y = -math.sin(a) * point[0, 0] + math.cos(a) * point[0, 1]
+                if min(xs) < x < max(xs) and min(ys) < y < max(ys):
+                    break
+                swept = angle
+            else:
+                swept = math.pi
+            assert room == pytest.approx(swept, abs=0.011)

@@ -29,6 +29,32 @@ def turn_clearance(points):
     return float(np.min(np.hypot(points[:, 0], points[:, 1])))
 
 
+def turn_room(points, direction, footprint=WAFFLE_FOOTPRINT, margin=0.03, limit=math.pi,
+              step=0.05):
+    """How far (rad, at most limit) the robot can turn in place to the left (direction > 0)
+    or right before its footprint, grown by margin on every side, would sweep over a laser
+    return: a return beside the short front half of the robot leaves room to turn one way
+    where one behind its corner does not."""
+    xs, ys = [p[0] for p in footprint], [p[1] for p in footprint]
+    x_lo, x_hi, y_lo, y_hi = min(xs) - margin, max(xs) + margin, min(ys) - margin, \
+        max(ys) + margin
+    reach = max(math.hypot(x, y) for x in (x_lo, x_hi) for y in (y_lo, y_hi))
+    if len(points) == 0:
+        return limit
+    near = points[np.hypot(points[:, 0], points[:, 1]) <= reach]
+    if len(near) == 0:
+        return limit
+    sign = 1.0 if direction > 0 else -1.0
+    for angle in np.arange(0.0, limit + step / 2, step):
+        # the returns in the frame of the robot turned by sign * angle
+        c, s = math.cos(angle), math.sin(sign * angle)
+        x = c * near[:, 0] + s * near[:, 1]
+        y = -s * near[:, 0] + c * near[:, 1]
+        if np.any((x > x_lo) & (x < x_hi) & (y > y_lo) & (y < y_hi)):
+            return float(max(angle - step, 0.0))
+    return limit
+
+
 def nearest_x(points):
     """Forward coordinate (m, robot frame) of the return nearest to the centre: positive
     ahead, negative behind; None with no return."""

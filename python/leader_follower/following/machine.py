@@ -41,6 +41,10 @@ from leader_follower.freshness import detection_age, is_fresh
 
 FREE_STEP = 0.05      # m, steps of a goal moved out of an obstacle towards the follower
 FREE_SHIFT = 0.3      # m, first a goal moves at most this far, to the nearest free spot
+# rad: a face turn starts only with this much swept room that way (Inputs.turn_room), or
+# the whole turn when it is smaller: one tick at max_turn_speed (1.2 rad/s, 0.12 rad) and
+# braking from it at the Waffle's 3.2 rad/s^2 (0.225 rad)
+MIN_TURN_ROOM = 0.35
 
 
 class FollowerMachine(SearchModes):
@@ -167,6 +171,22 @@ class FollowerMachine(SearchModes):
         return inputs.turn_clearance is not None and \
             inputs.turn_clearance < self.params.min_turn_clearance
 
+    def _turn_blocked_towards(self, inputs, direction):
+        """No room for a long turn in place that way (direction > 0: left): less than
+        MIN_TURN_ROOM swept room, or without turn_room a return within min_turn_clearance."""
+        if inputs.turn_room is None:
+            return self._turn_blocked(inputs)
+        return inputs.turn_room[0 if direction > 0 else 1] < MIN_TURN_ROOM
+
+    def _can_turn(self, inputs, error):
+        """Room to turn in place towards a bearing error: the swept footprint's room that way
+        when the scan gives it (a return beside the robot's short front half leaves a turn
+        one way), else no return within min_turn_clearance."""
+        if inputs.turn_room is None:
+            return not self._turn_blocked(inputs)
+        room = inputs.turn_room[0 if error > 0 else 1]
+        return room >= min(abs(error), MIN_TURN_ROOM)
+
     def _seen(self, inputs, ended):
         follower = inputs.follower
         self._to_trail_end, self._last_note, self._via_used = False, None, False
@@ -282,7 +302,7 @@ class FollowerMachine(SearchModes):
         error = viewing.bearing_error(inputs.follower, leader)
         if self._turning:
             limit = p.face_tolerance
-        if not viewing.needs_turn(error, limit) or self._turn_blocked(inputs):
+        if not viewing.needs_turn(error, limit) or not self._can_turn(inputs, error):
             if self._turning:
                 self._out.append(Velocity(0.0, 0.0))
                 self._turning, self._turn_end = False, inputs.now
@@ -301,7 +321,7 @@ class FollowerMachine(SearchModes):
             # then still in view (or soon again) when it has gone by
             error = viewing.bearing_error(follower, leader)
             turn = 0.0
-            if viewing.needs_turn(error, p.face_tolerance) and not self._turn_blocked(inputs):
+            if viewing.needs_turn(error, p.face_tolerance) and self._can_turn(inputs, error):
                 turn = viewing.turn_rate(error, p.turn_gain, p.max_turn_speed)
             self._turning = False
             self._out.append(Velocity(-p.backoff_speed if backing else 0.0, turn))
@@ -309,7 +329,7 @@ class FollowerMachine(SearchModes):
         error = viewing.bearing_error(follower, leader)
         # with no room to turn in place the goal is kept: cancelling it would only be sent
         # again next tick, and driving on along the trail leads to room
-        can_turn = not self._turn_blocked(inputs)
+        can_turn = self._can_turn(inputs, error)
         age = self.tracker.age(inputs.now)
         in_sight = age is not None and age <= p.freshness
         # where a leader in sight will be speed_lead from now: the follower sets off after

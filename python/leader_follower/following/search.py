@@ -29,11 +29,14 @@ class SearchModes:
         seen = self.last_leader
         if seen is not None and inputs.follower is not None:
             direction = viewing.search_direction(inputs.follower, seen, self.tracker.heading())
+        if self._turn_blocked_towards(inputs, direction) and \
+                not self._turn_blocked_towards(inputs, -direction):
+            direction = -direction    # the swept room is on the other side only
         yaw = inputs.follower.yaw if inputs.follower is not None else None
         self._search = [inputs.now, 0.0, yaw, direction, None]
         self._escaped = self._waiting = False
         self._enter(ROTATE_SEARCH, reason)
-        if not self._turn_blocked(inputs):
+        if not self._turn_blocked_towards(inputs, direction):
             self._out.append(Velocity(0.0, direction * self.params.search_speed))
         else:
             self._rotate(inputs, False, announce=False)
@@ -55,7 +58,7 @@ class SearchModes:
         """Drive to room for a turn in place, once per search, for at most SEARCH_ESCAPE and
         only while the room grows; True while driving."""
         search = self._search
-        blocked = self._turn_blocked(inputs)
+        blocked = self._turn_blocked_towards(inputs, search[3])
         if search[4] is None and blocked and not self._escaped:
             speed = self._escape_speed(inputs)
             if speed == 0.0:
@@ -91,7 +94,7 @@ class SearchModes:
         timed_out = inputs.now - start >= time_limit
         # move_base refuses a turn whose swept footprint is not clear (e.g. in a corner)
         stalled = inputs.now - start >= SEARCH_STALL and turned < 0.1
-        blocked = self._turn_blocked(inputs)
+        blocked = self._turn_blocked_towards(inputs, direction)
         if turned < p.search_angle and not timed_out and not blocked and not stalled:
             self._out.append(Velocity(0.0, direction * p.search_speed))
             return
@@ -215,7 +218,8 @@ class SearchModes:
             self._start_search(inputs, 'waited %.0f s (explore_timeout) without seeing the '
                                'marker' % p.explore_timeout)
             return True
-        turn = 0.0 if self._turn_blocked(inputs) else self._search[3] * WATCH_SPEED
+        turn = 0.0 if self._turn_blocked_towards(inputs, self._search[3]) else \
+            self._search[3] * WATCH_SPEED
         self._out.append(Velocity(0.0, turn))
         return True
 

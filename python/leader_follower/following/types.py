@@ -2,7 +2,7 @@
 import math
 from collections import namedtuple
 from dataclasses import dataclass, fields
-from typing import Optional
+from typing import Optional, Tuple
 
 from leader_follower._core import waffle
 from leader_follower.goal_geometry import Pose2D
@@ -118,6 +118,8 @@ class Inputs:
     free_space: object = None               # free_space.FreeSpace of the map, None without
     front_clearance: Optional[float] = None  # m, clearance.front_clearance of the latest scan
     nearest_x: Optional[float] = None  # m, clearance.nearest_x: ahead (+) or behind (-)
+    # rad the robot can turn in place (left, right): clearance.turn_room of the latest scan
+    turn_room: Optional[Tuple[float, float]] = None
 
 
 SendGoal = namedtuple('SendGoal', 'pose reason')

@@ -87,6 +87,7 @@ class FollowerNode:
         rospy.Subscriber('/leader/mission_state', MissionState,
                          guarded(self.on_mission_state, where))
         self.turn_clearance = self.rear_clearance = self.front_clearance = None
+        self.turn_room = None
         self.nearest_x = None
         scan_topic = private('scan_topic', '/follower/scan', where)
         if scan_topic:
@@ -155,6 +156,7 @@ class FollowerNode:
         self.rear_clearance = clearance.rear_clearance(points)
         self.front_clearance = clearance.front_clearance(points)
         self.nearest_x = clearance.nearest_x(points)
+        self.turn_room = (clearance.turn_room(points, 1.0), clearance.turn_room(points, -1.0))
 
     def on_map(self, grid):
         info = grid.info
@@ -223,7 +225,7 @@ class FollowerNode:
         inputs = Inputs(rospy.get_time(), follower, self.leader, self.detection_stamp,
                         self.leader_goal(), self.mission_ended, self.nav_status(),
                         self.turn_clearance, self.rear_clearance, self.free_space,
-                        self.front_clearance, self.nearest_x)
+                        self.front_clearance, self.nearest_x, self.turn_room)
         for command in self.machine.step(inputs):
             self.apply(command)
 
