@@ -117,6 +117,20 @@ def test_full_turn_then_explore_to_leader_goal_then_reacquire():
     assert change.mode == DETECT_FOLLOW and change.previous == EXPLORE
 
 
+def test_reacquire_with_an_empty_trail_keeps_following():
+    # the marker seen again (a detection still fresh) when the trail was used up to its end
+    run = Run()
+    run.step(1.0, Pose2D(2.0, 0.0, 0.0))
+    run.machine.mode = EXPLORE
+    run.machine.trail.points = []
+    out = run.machine.step(Inputs(1.05, run.follower, Pose2D(2.0, 0.0, 0.0), 0.95, KITCHEN,
+                                  False, run.nav))        # the same detection, still fresh
+    assert of(out, ModeChange)[0].mode == DETECT_FOLLOW
+    assert run.machine.trail.points == []
+    run.step(1.1, Pose2D(2.05, 0.0, 0.0))
+    assert run.machine.trail.points == [(pytest.approx(2.0, abs=0.06), pytest.approx(0.0))]
+
+
 def test_reacquire_during_rotation_stops_turning():
     run = Run()
     run.step(3.5)

@@ -93,3 +93,15 @@ def test_ahead_steps_along_the_trail_to_where_the_leader_was_last_seen():
     end = trail.ahead(Pose2D(3.0, 1.0, math.pi / 2), seen, lookahead=2.0, short=0.5)
     assert (end.x, end.y, end.yaw) == pytest.approx((3.0, 1.5, math.pi / 2))  # seen's heading
     assert trail.ahead(Pose2D(3.0, 1.3, 0.0), seen, lookahead=2.0, short=0.5) is None
+
+
+def test_keep_last_keeps_the_latest_crumb_and_an_empty_trail_empty():
+    trail = Trail()
+    trail.keep_last()
+    assert len(trail) == 0 and trail.end() is None
+    trail.add(0.0, 0.0)           # an empty trail still takes crumbs afterwards
+    trail.add(1.0, 0.0)
+    trail.keep_last()
+    assert trail.points == [(1.0, 0.0)]
+    trail.add(2.0, 0.0)
+    assert trail.points == [(1.0, 0.0), (2.0, 0.0)]

@@ -199,7 +199,7 @@ class FollowerMachine(SearchModes):
             self._waiting = False
             self._enter(DETECT_FOLLOW, 'marker seen (image %.2f s old) during %s'
                         % (age, self.mode))
-            self.trail.points = [self.trail.end()]   # the crumbs before the loss are stale
+            self.trail.keep_last()   # the crumbs before the loss are stale
         if follower is None:
             return
         leader = self.tracker.estimate(inputs.now)

@@ -37,6 +37,10 @@ class Trail:
     def length(self):
         return sum(math.dist(a, b) for a, b in zip(self.points, self.points[1:]))
 
+    def keep_last(self):
+        """Drop every crumb but the latest (an empty trail stays empty)."""
+        del self.points[:-1]
+
     def end(self):
         """The latest crumb (where the leader was last seen), None when empty."""
         return self.points[-1] if self.points else None
