@@ -171,21 +171,27 @@ class FollowerMachine(SearchModes):
         return inputs.turn_clearance is not None and \
             inputs.turn_clearance < self.params.min_turn_clearance
 
+    @staticmethod
+    def _room_towards(inputs, direction):
+        """The swept room (rad) for a turn in place that way (direction > 0: left), None
+        without turn_room."""
+        if inputs.turn_room is None:
+            return None
+        return inputs.turn_room[0 if direction > 0 else 1]
+
     def _turn_blocked_towards(self, inputs, direction):
         """No room for a long turn in place that way (direction > 0: left): less than
         MIN_TURN_ROOM swept room, or without turn_room a return within min_turn_clearance."""
-        if inputs.turn_room is None:
-            return self._turn_blocked(inputs)
-        return inputs.turn_room[0 if direction > 0 else 1] < MIN_TURN_ROOM
+        room = self._room_towards(inputs, direction)
+        return self._turn_blocked(inputs) if room is None else room < MIN_TURN_ROOM
 
     def _can_turn(self, inputs, error):
         """Room to turn in place towards a bearing error: the swept footprint's room that way
         when the scan gives it (a return beside the robot's short front half leaves a turn
         one way), else no return within min_turn_clearance."""
-        if inputs.turn_room is None:
-            return not self._turn_blocked(inputs)
-        room = inputs.turn_room[0 if error > 0 else 1]
-        return room >= min(abs(error), MIN_TURN_ROOM)
+        room = self._room_towards(inputs, error)
+        return not self._turn_blocked(inputs) if room is None else \
+            room >= min(abs(error), MIN_TURN_ROOM)
 
     def _seen(self, inputs, ended):
         follower = inputs.follower
