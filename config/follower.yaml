@@ -6,8 +6,9 @@ stop_distance: 0.65          # closer than this: cancel the goal and stand still
 backoff_distance: 0.6        # closer than this: back away at backoff_speed
 backoff_speed: 0.1           # (m/s)
 min_backoff_clearance: 0.15  # back away only with this much laser-free room behind the robot
-min_turn_clearance: 0.28     # turn in place (searching, facing the leader) only with no laser
-                             #   return closer to the centre (Waffle circumscribed radius 0.25)
+min_turn_clearance: 0.28     # until a scan gives the swept room per side (clearance.turn_room):
+                             #   turn in place only with no laser return closer to the centre
+                             #   (Waffle circumscribed radius 0.25)
 freshness: 0.3               # a detection whose image stamp is older than this is lost
 startup_grace: 3.0           # wait this long for the first detection before searching
 lost_timeout: 4.0            # detect_follow's limit without a detection: then rotate_search
