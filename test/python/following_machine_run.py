@@ -27,12 +27,14 @@ class Run:
         self.follower = Pose2D(0.0, 0.0, 0.0)
         self.turn_clearance = None
         self.turn_room = None
+        self.free_space = None
 
     def step(self, now, leader=None, age=0.05, goal=KITCHEN, ended=False):
         stamp = None if leader is None else now - age
         out = self.machine.step(Inputs(now, self.follower, leader, stamp, goal, ended, self.nav,
                                        turn_clearance=self.turn_clearance,
-                                       turn_room=self.turn_room))
+                                       turn_room=self.turn_room,
+                                       free_space=self.free_space))
         if of(out, CancelGoal):
             self.nav = NAV_IDLE
         if of(out, SendGoal):

@@ -33,6 +33,14 @@ def test_reach_stops_short_of_the_wall():
     assert 1.6 <= space.reach(2.0, 1.0, 0.0, 3.0, 0.25) <= 1.76
 
 
+def test_sight_is_blocked_by_walls_and_unknown_cells_not_by_the_short_end():
+    space = corridor()
+    assert space.sight(1.0, 1.0, 3.5, 1.0)
+    assert not space.sight(3.0, 1.0, 4.5, 1.0)             # the wall at x = 4
+    assert space.sight(3.0, 1.0, 4.1, 1.0, short=0.2)      # it ends short of the wall
+    assert not space.sight(1.0, 1.0, 1.0, 1.95)            # unknown above y = 1.8
+
+
 def test_explore_first_goal_stops_where_the_free_space_does():
     params = FollowerParams(lookahead=2.0, startup_grace=0.5, search_angle=0.5,
                             following_distance=0.8, stop_distance=0.5)

@@ -1,8 +1,10 @@
 """The follower state machine following the leader, driven with a fake clock."""
 import math
 
+import numpy as np
 import pytest
 
+from leader_follower.following.free_space import FreeSpace
 from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.types import (
     DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
@@ -149,6 +151,22 @@ def test_driving_it_turns_towards_a_near_leader_before_the_marker_leaves_the_ima
     far.step(1.0, Pose2D(3.0, 0.0, 0.0))
     out = settle(far, 1.1, Pose2D(3.0 * math.cos(0.6), 3.0 * math.sin(0.6), 0.0), ticks=8)
     assert not of(out, CancelGoal)                     # far: the goal turns it anyway
+
+
+def test_no_view_turn_towards_a_leader_a_wall_hides():
+    cells = np.zeros((100, 100), dtype=int)
+    cells[56:62, 60:66] = 100                          # a pillar between the two
+    run = Run()
+    space = FreeSpace(cells, 0.05, -2.5, -2.5)
+    run.free_space = space
+    run.step(1.0, Pose2D(1.5, 0.0, 0.0))
+    leader = Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0)
+    assert not space.sight(0.0, 0.0, leader.x, leader.y, 0.2)
+    out = settle(run, 1.1, leader, ticks=8)
+    assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]
+    run.free_space = FreeSpace(np.zeros((100, 100), dtype=int), 0.05, -2.5, -2.5)
+    out = settle(run, 2.0, leader, ticks=3)
+    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
 
 
 def test_no_view_turn_within_view_turn_pause():

@@ -45,6 +45,7 @@ FREE_SHIFT = 0.3      # m, first a goal moves at most this far, to the nearest f
 # the whole turn when it is smaller: one tick at max_turn_speed (1.2 rad/s, 0.12 rad) and
 # braking from it at the Waffle's 3.2 rad/s^2 (0.225 rad)
 MIN_TURN_ROOM = 0.35
+SIGHT_SHORT = 0.2     # m, the map's line of sight ends this short of the leader's centre
 
 
 class FollowerMachine(SearchModes):
@@ -349,7 +350,8 @@ class FollowerMachine(SearchModes):
             # where the marker's top leaves the image: stop short of that
             near = gap < p.stop_distance + p.goal_displacement
             if inputs.nav != NAV_ACTIVE or near or (
-                    can_turn and viewing.needs_turn(error, p.view_limit)):
+                    can_turn and viewing.needs_turn(error, p.view_limit) and
+                    not self._hidden(follower, leader)):
                 if inputs.nav == NAV_ACTIVE:
                     self._cancel(inputs.nav, 'near the leader (%.2f m): standing, facing it'
                                  % gap if near else 'turning towards the leader near the goal')
@@ -359,7 +361,9 @@ class FollowerMachine(SearchModes):
         # undoing each other (round a corner the two point different ways): the tracker's
         # prediction and the trail carry the follower through the short loss meanwhile
         paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
-        if can_turn and gap <= p.view_turn_distance and (
+        # a leader behind a wall or a pillar on the map is not brought into view by turning:
+        # driving on along the trail, round what hides it, is
+        if can_turn and gap <= p.view_turn_distance and not self._hidden(follower, leader) and (
                 self._turning or (not paused and viewing.needs_turn(error, p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
                 self._cancel(inputs.nav, 'turning towards the leader')
@@ -393,6 +397,13 @@ class FollowerMachine(SearchModes):
                 return
         self._send(goal, inputs.now, 'leader at (%.2f, %.2f), %.2f m away'
                    % (leader.x, leader.y, gap))
+
+    def _hidden(self, follower, leader):
+        """Something on the map lies between the follower and the leader (False without a
+        map)."""
+        space = self._free_space
+        return space is not None and \
+            not space.sight(follower.x, follower.y, leader.x, leader.y, SIGHT_SHORT)
 
     def _straight_way_clear(self, follower, leader, short):
         """The straight way from the follower to short of the leader is clear on the map by
