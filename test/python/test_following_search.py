@@ -2,8 +2,10 @@
 driven with a fake clock."""
 import math
 
+import numpy as np
 import pytest
 
+from leader_follower.following.free_space import FreeSpace
 from leader_follower.following.types import (
     DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
     STOPPED, CancelGoal, Exit, Inputs, ModeChange, Note, SendGoal, Velocity)
@@ -364,6 +366,27 @@ def test_explore_far_behind_goes_along_the_leaders_trail_before_its_heading_and_
     run.nav = NAV_SUCCEEDED
     out = run.step(now + 3.0)
     assert distance(of(out, SendGoal)[0].pose, Pose2D(3.0, -3.5, 0.0)) == pytest.approx(0.8)
+
+
+def test_a_near_leader_that_the_map_hides_is_followed_along_the_trail_without_a_turn():
+    def lost_near(cells):
+        run = Run(lookahead=1.0)
+        run.free_space = FreeSpace(cells, 0.05, -3.0, -3.0)
+        run.follower = Pose2D(1.0, -0.5, 0.0)
+        _, t = drive(run, 1.0, 3.0)              # last seen at x 2.4: 1.5 m away
+        out = []
+        while run.machine.mode == DETECT_FOLLOW and t < 20.0:
+            t += 0.1
+            out = run.step(t)
+        return run, of(out, ModeChange)[0]
+    cells = np.zeros((120, 120), dtype=int)
+    run, change = lost_near(cells)
+    assert change.mode == ROTATE_SEARCH                   # in plain view: turn and look
+    cells[52:57, 84:91] = 100                 # a pillar at (1.2..1.55, -0.4..-0.15)
+    seen = run.machine.last_leader
+    assert not FreeSpace(cells, 0.05, -3.0, -3.0).sight(1.0, -0.5, seen.x, seen.y, 0.2)
+    run, change = lost_near(cells)
+    assert change.mode == EXPLORE and "along the leader's trail" in change.reason
 
 
 def test_explore_along_the_trail_waits_out_a_tick_without_the_followers_pose():

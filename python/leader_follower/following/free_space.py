@@ -51,17 +51,22 @@ class FreeSpace:
             reached, d = d, d + step
         return reached
 
-    def sight(self, x0, y0, x1, y1, short=0.0, step=0.05):
-        """True when the straight line from (x0, y0) to `short` before (x1, y1) crosses only
-        known free cells: nothing on the map hides the one from the other."""
+    def sight(self, x0, y0, x1, y1, short=0.0, radius=0.0, step=0.05):
+        """True when the straight line from (x0, y0) to `short` before (x1, y1), widened by
+        radius, covers only known free cells: nothing on the map hides the one from the
+        other."""
         full = math.hypot(x1 - x0, y1 - y0)
         length = full - short
         res, (ox, oy) = self.resolution, self.origin
         height, width = self.free.shape
         for k in range(int(length / step) + 1):
             t = k * step / full
-            col = math.floor((x0 + t * (x1 - x0) - ox) / res)
-            row = math.floor((y0 + t * (y1 - y0) - oy) / res)
+            x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+            if radius > 0.0:
+                if not self.clear(x, y, radius):
+                    return False
+                continue
+            col, row = math.floor((x - ox) / res), math.floor((y - oy) / res)
             if not (0 <= col < width and 0 <= row < height and self.free[row, col]):
                 return False
         return True

@@ -46,6 +46,7 @@ FREE_SHIFT = 0.3      # m, first a goal moves at most this far, to the nearest f
 # braking from it at the Waffle's 3.2 rad/s^2 (0.225 rad)
 MIN_TURN_ROOM = 0.35
 SIGHT_SHORT = 0.2     # m, the map's line of sight ends this short of the leader's centre
+SIGHT_RADIUS = 0.08   # m, and keeps this clear: the marker plate is 0.15 m wide
 
 
 class FollowerMachine(SearchModes):
@@ -403,7 +404,8 @@ class FollowerMachine(SearchModes):
         map)."""
         space = self._free_space
         return space is not None and \
-            not space.sight(follower.x, follower.y, leader.x, leader.y, SIGHT_SHORT)
+            not space.sight(follower.x, follower.y, leader.x, leader.y, SIGHT_SHORT,
+                            SIGHT_RADIUS)
 
     def _straight_way_clear(self, follower, leader, short):
         """The straight way from the follower to short of the leader is clear on the map by

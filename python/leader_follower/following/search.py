@@ -127,12 +127,15 @@ class SearchModes:
 
     def _explore_on_along_the_trail(self, inputs, why):
         """detect_follow's limit ran out while the leader, last seen farther than
-        view_turn_distance, is somewhere ahead along its trail (gone round a corner or
-        behind something): a turn in place would only lose ground, so explore goes on
-        along the trail at once; False when there is no such trail or /leader_goal yet."""
+        view_turn_distance or where the map hides it from the follower, is somewhere ahead
+        along its trail (gone round a corner or behind something): a turn in place would
+        only lose ground, so explore goes on along the trail at once; False when there is
+        no such trail or /leader_goal yet."""
         seen, follower = self.last_leader, inputs.follower
-        if seen is None or follower is None or self.last_room is None or \
-                geo.distance(follower, seen) <= self.params.view_turn_distance:
+        if seen is None or follower is None or self.last_room is None:
+            return False
+        if geo.distance(follower, seen) <= self.params.view_turn_distance and \
+                not self._hidden(follower, seen):
             return False
         self._via, along = self._explore_via(follower, inputs.free_space)
         if not along:
