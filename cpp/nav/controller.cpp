@@ -17,12 +17,6 @@ double segmentDistance(const Point2D& p, const Point2D& a, const Point2D& b) {
   return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
 }
 
-// A plan's arc that had to be scaled down until it sweeps less than this in sim_time (m)
-// counts as blocked, and then a heading error above kBlockedTurnAngle (rad) is turned away
-// on the spot first.
-constexpr double kBlockedArcLength = 0.1;
-constexpr double kBlockedTurnAngle = 0.2;
-
 double approach(double from, double to, double max_step) {
   return from + std::clamp(to - from, -max_step, max_step);
 }
@@ -203,19 +197,7 @@ ControlOutput Controller::compute(const Pose2D& pose, double dt) {
   if (in_place) {
     cmd = turn(pose, turn_angle, dt);
   } else {
-    const Twist wanted_arc = limit(target, dt);
-    cmd = safe(pose, wanted_arc, dt);
-    // The arc is clear only at a crawl (an obstacle beside the front it would sweep into)
-    // but the heading error is real: face the lookahead point on the spot first, which
-    // is what frees the way, instead of creeping along the blocked arc.
-    const Pose2D local = relativePose(pose, {aim.x, aim.y, 0.0});
-    const double alpha = std::atan2(local.y, local.x);
-    if (std::abs(cmd.v) < std::abs(wanted_arc.v) &&
-        std::abs(cmd.v) * params_.sim_time < kBlockedArcLength &&
-        std::abs(alpha) > kBlockedTurnAngle && check_.turnFree(pose, alpha)) {
-      const Twist spin = limit({0.0, turnRate(alpha)}, dt);
-      if (spin.w * alpha >= 0.0 || check_.rolloutFree(pose, spin, params_.sim_time)) cmd = spin;
-    }
+    cmd = safe(pose, limit(target, dt), dt);
   }
   const bool wanted = in_place || target.v != 0.0 || target.w != 0.0;
   // Neither the turn nor the plan's arc is clear: arc or back out instead.

@@ -129,28 +129,6 @@ TEST(Controller, EveryArcLeavesRoomToStopTurning) {
   EXPECT_GT(arcs, 10);
 }
 
-TEST(Controller, TurnsOnTheSpotWhenThePlansArcIsBlockedBesideItsFront) {
-  // A pillar of radius 0.2 m just ahead of the front-right corner, the plan leading off 40
-  // degrees to the left (below rotate_to_heading_angle): every arc towards it sweeps the
-  // corner into the pillar at speed, a turn on the spot towards it is clear.
-  OccupancyMap map = test::boxMap();
-  const Point2D pillar{2.33, 2.23};
-  for (int cy = 0; cy < map.height; ++cy)
-    for (int cx = 0; cx < map.width; ++cx) {
-      double x = 0.0, y = 0.0;
-      map.cellToWorld(cx, cy, &x, &y);
-      if (std::hypot(x - pillar.x, y - pillar.y) <= 0.2)
-        map.data[static_cast<size_t>(cy) * map.width + cx] = OccupancyMap::kOccupied;
-    }
-  const Costmap costmap(map, {});
-  const Pose2D start{2.0, 2.0, 1.45};
-  ASSERT_FALSE(costmap.footprintCollides(start));
-  const Path path = resamplePath({{2.0, 2.0}, {1.85, 2.25}, {1.85, 2.8}}, 0.05);
-  const DriveResult run = drive(costmap, ControllerParams(), path, start, M_PI / 2, 8.0);
-  EXPECT_TRUE(run.reached);  // crawling along the blocked arc takes far longer
-  EXPECT_FALSE(run.collided);
-}
-
 }  // namespace
 }  // namespace nav
 }  // namespace leader_follower
