@@ -229,6 +229,29 @@ def test_a_loss_far_behind_drives_the_trail_a_lookahead_at_a_time():
         run.machine.reason
 
 
+def test_a_moving_leader_lost_where_the_map_hides_it_is_followed_to_the_very_spot():
+    cells = np.zeros((100, 100), dtype=int)
+    cells[48:53, 82:87] = 100                     # a pillar at (1.7, 0)
+    goals = {}
+    for hidden in (True, False):
+        run = Run()
+        run.follower = Pose2D(0.9, 0.0, 0.0)
+        if hidden:
+            run.free_space = FreeSpace(cells, 0.05, -2.5, -2.5)
+        t, path = 1.0, [(1.2 + 0.02 * i, 0.6) for i in range(50)] + \
+            [(2.2, 0.6 - 0.02 * i) for i in range(31)]   # east, then south round the pillar
+        for x, y in path:
+            run.step(t, Pose2D(x, y, 0.0))
+            t += 0.1
+        sent = []
+        for k in range(1, 30):
+            sent += [g.pose for g in of(run.step(t + 0.1 * k), SendGoal)
+                     if 'along the trail' in g.reason]
+        goals[hidden] = sent[0]
+    assert (goals[True].x, goals[True].y) == pytest.approx((2.2, 0.0), abs=0.15)  # last crumb
+    assert (goals[False].x, goals[False].y) == pytest.approx((2.15, 0.6), abs=0.05)
+
+
 def test_detect_follow_never_runs_on_longer_than_lost_timeout_without_detections():
     run = Run()
     _, t = drive(run, 1.0, 6.0)

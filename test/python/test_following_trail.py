@@ -83,6 +83,25 @@ def test_a_leader_that_turned_back_past_the_follower_is_not_followed_round_the_l
     assert corner.points[0] == pytest.approx((2.4, 0.0)) and len(corner.points) == 14
 
 
+def test_a_leader_that_drove_round_a_pillar_is_followed_round_it():
+    # east 3 m, then back west 0.6 m beside the follower, but a pillar hides those crumbs
+    trail = Trail(spacing=0.15)
+    for i in range(31):
+        trail.add(1.0 + 0.1 * i, 0.0)
+    for i in range(46):
+        trail.add(4.0 - 0.1 * i, 0.6)
+    seen = []
+
+    def hidden(here, crumb):
+        seen.append(crumb)
+        return False
+
+    trail.prune(Pose2D(0.9, 0.0, 0.0), hidden)
+    assert seen and trail.points[0] == pytest.approx((1.4, 0.0))   # only the reached ones
+    trail.prune(Pose2D(0.9, 0.0, 0.0), lambda here, crumb: True)
+    assert all(x < 0.5 for x, _ in trail.points)
+
+
 def test_ahead_steps_along_the_trail_to_where_the_leader_was_last_seen():
     trail = corner_trail()
     seen = Pose2D(3.0, 2.0, math.pi / 2)

@@ -78,6 +78,7 @@ class FollowerMachine(SearchModes):
         self._via = None              # explore's first goal: where the leader was heading
         self._via_used = False        # that goal was tried since the last detection
         self._via_along = False       # explore's first goal is a stretch of the trail
+        self._via_short = params.following_distance   # that far short of its end
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
@@ -108,7 +109,7 @@ class FollowerMachine(SearchModes):
             return self._out
         seen = self._observe(inputs)
         if inputs.follower is not None:
-            self.trail.prune(inputs.follower)
+            self.trail.prune(inputs.follower, self._open_sight)
         self.give_way.observe(inputs.now, inputs.follower,
                               self.tracker.estimate(inputs.now) if seen else None, goal)
         if seen:
@@ -402,10 +403,20 @@ class FollowerMachine(SearchModes):
     def _hidden(self, follower, leader):
         """Something on the map lies between the follower and the leader (False without a
         map)."""
+        return not self._open_sight((follower.x, follower.y), (leader.x, leader.y))
+
+    def _open_sight(self, here, there):
+        """Nothing on the map lies between the two points (True without a map)."""
         space = self._free_space
-        return space is not None and \
-            not space.sight(follower.x, follower.y, leader.x, leader.y, SIGHT_SHORT,
-                            SIGHT_RADIUS)
+        return space is None or \
+            space.sight(here[0], here[1], there[0], there[1], SIGHT_SHORT, SIGHT_RADIUS)
+
+    def _trail_end_short(self, follower, seen, short):
+        """How far short of where the leader was last seen its trail is driven: `short`, or
+        0 for a leader that was moving on where the map hides it (round a pillar or a
+        corner): the follower drives to the very spot, from where it can look round."""
+        moving = self.tracker.speed() >= 0.05
+        return 0.0 if moving and self._hidden(follower, seen) else short
 
     def _straight_way_clear(self, follower, leader, short):
         """The straight way from the follower to short of the leader is clear on the map by
@@ -454,13 +465,15 @@ class FollowerMachine(SearchModes):
         if not self._to_trail_end:
             self._to_trail_end = True
             end = self.trail.end()
-            short = p.following_distance if self.tracker.speed() < 0.05 else p.stop_distance
             goal = None
             # near or far: with a face towards every side, a lost leader has mostly gone
             # behind something (a pillar, a door's edge, a corner), so the trail finds it
             self._trail_seen = None
             if end is not None:
-                self._trail_seen = geo.Pose2D(end[0], end[1], self.tracker.heading()), short
+                seen = geo.Pose2D(end[0], end[1], self.tracker.heading())
+                short = self._trail_end_short(follower, seen, p.following_distance if
+                                              self.tracker.speed() < 0.05 else p.stop_distance)
+                self._trail_seen = seen, short
                 goal = self.trail.ahead(follower, self._trail_seen[0], p.lookahead, short)
             if goal is not None:
                 self._send(goal, inputs.now, 'marker lost: along the trail to where the '

@@ -165,14 +165,16 @@ class SearchModes:
 
     def _explore_via(self, follower, free_space=None):
         """Explore's goal before the leader's room: (pose, True) on along the leader's trail
-        to following_distance short of where it was last seen, a lookahead at a time (so
+        to following_distance short of where it was last seen (to the very spot when the map
+        hides a leader that was moving on there), a lookahead at a time (so
         that the planner cannot take another way round); (pose, False) then beyond it where
         the leader was heading; (None, False) when neither is left."""
         seen = self.last_leader
         if not self._via_used and seen is not None and follower is not None:
             seen = seen._replace(yaw=self.tracker.heading())
-            step = self.trail.ahead(follower, seen, self.params.lookahead,
-                                    self.params.following_distance)
+            self._via_short = self._trail_end_short(follower, seen,
+                                                    self.params.following_distance)
+            step = self.trail.ahead(follower, seen, self.params.lookahead, self._via_short)
             if step is not None:
                 return step, True
         return self._heading_spot(follower, free_space), False
@@ -256,7 +258,7 @@ class SearchModes:
                 return                        # no pose this tick: the trail waits
             if along and inputs.nav != NAV_FAILED:
                 step = self.trail.ahead(inputs.follower, self.last_leader._replace(
-                    yaw=self.tracker.heading()), p.lookahead, p.following_distance)
+                    yaw=self.tracker.heading()), p.lookahead, self._via_short)
                 moved = step is not None and geo.distance(step, self._via) >= p.goal_displacement
                 if moved and inputs.now - self.last_goal_time >= p.min_goal_interval:
                     self._via = step

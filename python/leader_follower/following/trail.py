@@ -7,7 +7,9 @@ the follower has come within `reach` of are dropped with all before them (when t
 leader's path loops back past the follower, the loop is dropped too). A later crumb within
 `shortcut` of the follower whose way along the trail is more than `detour` times longer than
 the straight line (the leader turned back and passed the follower, e.g. at a U-turn) also
-drops everything before it: the follower turns where it is instead of driving the loop.
+drops everything before it, when `sight` (if given) finds the straight line to it open: the
+follower turns where it is instead of driving the loop. A crumb hidden behind a pillar the
+leader drove round is no such pass: the follower drives round the pillar the same way.
 When the marker is lost, `ahead` gives the next goal along the crumbs towards where the leader
 was last seen, never farther than `lookahead`: a far goal lets the planner take another way
 round an obstacle than the leader took.
@@ -45,10 +47,10 @@ class Trail:
         """The latest crumb (where the leader was last seen), None when empty."""
         return self.points[-1] if self.points else None
 
-    def prune(self, follower):
+    def prune(self, follower, sight=None):
         """Drop the crumbs up to the last one the follower is within reach of, or that it
         is within shortcut of while the trail's way there (from the crumb ahead of it) is a
-        detour."""
+        detour and sight((x, y), crumb) (when given) is true."""
         here, last = (follower.x, follower.y), None
         for i, point in enumerate(self.points):
             if math.dist(here, point) < self.reach:
@@ -59,8 +61,9 @@ class Trail:
             along += math.dist(previous, self.points[i])
             previous = self.points[i]
             gap = math.dist(here, previous)
-            if gap < self.shortcut and along > self.detour * max(gap, self.reach):
-                last = i if last is None else max(last, i)
+            if gap < self.shortcut and along > self.detour * max(gap, self.reach) and \
+                    (last is None or i > last) and (sight is None or sight(here, previous)):
+                last = i
         if last is not None:
             del self.points[:last + 1]
 
