@@ -52,6 +52,8 @@ def parse_args(argv):
             parser.error('--worlds: no world file %s' % world_file(world))
     if args.tours < 0 or args.rooms < 1:
         parser.error('--tours must be >= 0 and --rooms >= 1')
+    if not 1024 <= args.base_port <= 65535:
+        parser.error('--base-port %d: expected 1024..65535' % args.base_port)
     return args
 
 

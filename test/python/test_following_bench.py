@@ -1,4 +1,9 @@
-"""The suite's summary rows: targets judged per run and overall, missing runs failed."""
+"""The suite's summary rows: targets judged per run and overall, missing runs failed; its
+command line refused with the reason."""
+import os
+import subprocess
+import sys
+
 from leader_follower.evaluation.trials_suite import BEGIN, END, format_rows, replace_block, \
     summarise
 
@@ -52,3 +57,10 @@ def test_block_between_markers_is_replaced_and_the_rest_kept():
     new = replace_block(doc, 'new table')
     assert new == 'intro\n%s\nnew table\n%s\nafter\n' % (BEGIN, END)
     assert replace_block('page\n', 'x').endswith('%s\nx\n%s\n' % (BEGIN, END))
+
+
+def test_a_port_out_of_range_is_refused_before_any_run():
+    script = os.path.join(os.path.dirname(__file__), '..', '..', 'tools', 'bench_suite.py')
+    done = subprocess.run([sys.executable, script, '--worlds', 'small_house', '--base-port',
+                           '72500'], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and '--base-port 72500: expected 1024..65535' in done.stderr

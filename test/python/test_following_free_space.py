@@ -25,6 +25,8 @@ def test_clear_needs_known_free_cells_all_round_and_inside_the_map():
     assert not space.clear(3.9, 1.0, 0.25)      # the wall at x = 4
     assert not space.clear(2.0, 1.7, 0.25)      # unknown above y = 1.8
     assert not space.clear(0.1, 1.0, 0.25)      # the map's edge
+    assert not space.clear(4.048, 1.048, 0.0)   # a spot: its own cell, wherever in it
+    assert space.clear(3.96, 1.04, 0.0)
 
 
 def test_reach_stops_short_of_the_wall():

@@ -26,6 +26,7 @@ class FreeSpace:
         cols = ox + (np.arange(c0, c1 + 1) + 0.5) * res - x
         rows = oy + (np.arange(r0, r1 + 1) + 0.5) * res - y
         near = np.hypot(cols[None, :], rows[:, None]) <= radius + 0.5 * res
+        near[math.floor((y - oy) / res) - r0, math.floor((x - ox) / res) - c0] = True
         return bool(np.all(self.free[r0:r1 + 1, c0:c1 + 1][near]))
 
     def nearest_clear(self, x, y, radius, max_shift, towards, step=0.05, directions=16):
@@ -56,17 +57,8 @@ class FreeSpace:
         radius, covers only known free cells: nothing on the map hides the one from the
         other."""
         full = math.hypot(x1 - x0, y1 - y0)
-        length = full - short
-        res, (ox, oy) = self.resolution, self.origin
-        height, width = self.free.shape
-        for k in range(int(length / step) + 1):
+        for k in range(int((full - short) / step) + 1):
             t = k * step / full
-            x, y = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
-            if radius > 0.0:
-                if not self.clear(x, y, radius):
-                    return False
-                continue
-            col, row = math.floor((x - ox) / res), math.floor((y - oy) / res)
-            if not (0 <= col < width and 0 <= row < height and self.free[row, col]):
+            if not self.clear(x0 + t * (x1 - x0), y0 + t * (y1 - y0), radius):
                 return False
         return True
