@@ -10,6 +10,7 @@ from leader_follower.following.types import (
     DETECT_FOLLOW, EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH,
     STOPPED, CancelGoal, Exit, Inputs, ModeChange, Note, SendGoal, Velocity)
 from leader_follower.goal_geometry import Pose2D, distance, follow_goal
+from leader_follower.leader_goal import parse_leader_goal
 from following_machine_run import (  # noqa: F401 (not every test file uses each)
     BEDROOM, END, KITCHEN, Run, drive, of, rotate_full_turn, settle)
 
@@ -18,13 +19,13 @@ def test_explore_at_the_leaders_room_goes_to_where_it_was_last_seen():
     run = Run()
     run.step(1.0, Pose2D(2.5, 0.0, 0.0))
     run.follower = Pose2D(3.0, -3.5, 0.0)        # at the kitchen, the leader's goal
-    assert run.machine._explore_goal(run.follower) == \
+    assert run.machine._explore_goal(Inputs(2.0, run.follower, leader_goal=KITCHEN)) == \
         follow_goal(run.follower, Pose2D(2.5, 0.0, 0.0), 0.8, 'line_of_sight')
     # seen farther than lookahead: the line to it may cross walls, it watches from the room
     run = Run(lookahead=2.0)
     run.step(1.0, Pose2D(6.5, -3.5, 0.0))
     run.follower = Pose2D(3.0, -3.5, 0.0)
-    assert run.machine._explore_goal(run.follower) is None
+    assert run.machine._explore_goal(Inputs(2.0, run.follower, leader_goal=KITCHEN)) is None
 
 
 def test_loss_drives_along_the_trail_facing_the_leaders_heading_then_searches():
@@ -399,3 +400,33 @@ def test_explore_along_the_trail_waits_out_a_tick_without_the_followers_pose():
     assert run.machine.mode == EXPLORE and run.machine._via_along
     run.follower = None
     assert run.step(now + 1.0) == [] and run.machine.mode == EXPLORE
+
+
+def test_explore_goes_after_where_the_leader_should_be_on_its_way_to_its_goal():
+    far = parse_leader_goal(['far', [8.0, 0.0, 0, 0, 0, 0, 1]])
+    run = Run()
+    run.free_space = FreeSpace(np.zeros((100, 200), dtype=int), 0.1, -5.0, -5.0)
+    run.follower = Pose2D(1.5, 0.0, 0.0)
+    t = 1.0
+    while t < 6.0:                                   # seen driving east at 0.2 m/s to x = 3
+        run.step(t, Pose2D(2.0 + 0.2 * (t - 1.0), 0.0, 0.0), goal=far)
+        t += 0.1
+    while run.machine.mode != ROTATE_SEARCH:         # lost near: the trail, then a search
+        t += 0.1
+        run.step(t, goal=far)
+    t, out = rotate_full_turn(run, t, goal=far)
+    trail = of(out, SendGoal)[-1]
+    assert run.machine.mode == EXPLORE and 'trail' in trail.reason   # on to short of x = 3
+    run.follower, run.nav = trail.pose, NAV_SUCCEEDED
+    t += 0.1
+    first = of(run.step(t, goal=far), SendGoal)[-1]
+    assert 'should be by now' in first.reason
+    age = t - run.machine.tracker.stamp
+    assert first.pose.x == pytest.approx(3.0 + 0.8 * 0.2 * age - 0.8, abs=0.15)
+    assert first.pose.y == pytest.approx(0.0, abs=0.1) and first.pose.yaw == \
+        pytest.approx(0.0, abs=0.2)
+    later = of(run.step(t + 5.0, goal=far), SendGoal)[-1].pose   # on as the reckoning goes
+    assert later.x == pytest.approx(first.pose.x + 0.8 * 0.2 * 5.0, abs=0.15)
+    out = run.step(t + 30.0, goal=far)                # by now it should be arriving
+    assert [n for n in of(out, Note) if 'should be arriving' in n.text]
+    assert (of(out, SendGoal)[-1].pose.x, run.machine.mode) == (pytest.approx(7.2), EXPLORE)

@@ -79,6 +79,8 @@ class FollowerMachine(SearchModes):
         self._via_used = False        # that goal was tried since the last detection
         self._via_along = False       # explore's first goal is a stretch of the trail
         self._via_short = params.following_distance   # that far short of its end
+        self._chasing = False         # explore drives after where the leader should be
+        self._route_key = self._route = None   # the way to the leader's goal, of which map
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []
@@ -199,6 +201,7 @@ class FollowerMachine(SearchModes):
     def _seen(self, inputs, ended):
         follower = inputs.follower
         self._to_trail_end, self._last_note, self._via_used = False, None, False
+        self._chasing = False
         if self.mode != DETECT_FOLLOW:
             age = detection_age(inputs.detection_stamp, inputs.now)
             if self.mode == ROTATE_SEARCH or self._waiting:

@@ -5,6 +5,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
+from leader_follower.following.route import RouteField, point_along
 from leader_follower.following.types import (
     EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH, Note, Velocity)
 from leader_follower.transforms import normalize_angle, yaw_of
@@ -17,6 +18,10 @@ SEARCH_ESCAPE = 3.0   # s (sim) of driving (backoff_speed) to find room to turn 
 ESCAPE_BESIDE = 0.05  # m: a nearest return this close to abeam is beside the robot
 ESCAPE_WORSE = 0.02   # m: the room to turn shrank by this much: driving does not help
 WATCH_SPEED = 0.3     # rad/s: explore waiting where the leader will come looks round this fast
+# explore reckons a lost leader on along its way at this share of the speed it was last seen
+# at (at least CHASE_MIN_SPEED m/s): behind it the follower faces it, ahead it would not
+CHASE_SHARE = 0.8
+CHASE_MIN_SPEED = 0.1
 
 
 class SearchModes:
@@ -116,7 +121,7 @@ class SearchModes:
             self._wait(inputs, 'no marker after rotate&search (%s) and no /leader_goal yet'
                        % how)
             return
-        goal = self._explore_goal(inputs.follower)
+        goal = self._explore_goal(inputs)
         if goal is None:
             self.searched_last_room = ended
             self._wait(inputs, 'no marker after rotate&search (%s) at room %s'
@@ -159,8 +164,8 @@ class SearchModes:
                         'then to room %s' % (why, self._via.x, self._via.y, self.last_room.room))
             self._send(self._via, inputs.now, 'explore where the leader was heading')
         else:
-            self._enter(EXPLORE, '%s: driving to room %s' % (why, self.last_room.room))
-            self._send(goal, inputs.now, 'explore to room %s' % self.last_room.room)
+            self._enter(EXPLORE, '%s: driving %s' % (why, self._towards(self.last_room.room)))
+            self._send(goal, inputs.now, 'explore ' + self._towards(self.last_room.room))
         self.explored_room, self.explore_start, self._failed_at = self.last_room, inputs.now, None
 
     def _explore_via(self, follower, free_space=None):
@@ -186,8 +191,9 @@ class SearchModes:
         farther spot lies in the wall ahead), or as far as the map leaves free space that
         way, once per loss; None when unknown or near."""
         seen, heading = self.last_leader, self.tracker.heading()
-        if self._via_used or seen is None or heading is None or follower is None:
-            return None
+        if self._via_used or seen is None or heading is None or follower is None or \
+                self._leader_route(free_space) is not None:
+            return None   # (with the way to the leader's goal known, explore goes after it)
         self._via_used = True
         d = self.params.following_distance
         if self.last_room is not None:
@@ -228,11 +234,18 @@ class SearchModes:
         self._out.append(Velocity(0.0, turn))
         return True
 
-    def _explore_goal(self, follower):
-        """Short of the leader's goal by following_distance, facing it; when the follower
+    def _explore_goal(self, inputs):
+        """Where explore drives: while the leader should still be on its way to its goal
+        (_chase_goal), following_distance behind where it should be by now (self._chasing);
+        then short of the leader's goal by following_distance, facing it; when the follower
         is already there, short of where the leader was last seen if that is within
         lookahead (farther, the straight line to it may cross walls: the follower watches
         from the room instead); None when near both."""
+        follower = inputs.follower
+        chase = self._chase_goal(inputs)
+        self._chasing = chase is not None
+        if chase is not None:
+            return chase
         x, y, _, qx, qy, qz, qw = self.last_room.pose
         room = geo.Pose2D(x, y, yaw_of((qx, qy, qz, qw)))
         if follower is None:
@@ -245,6 +258,65 @@ class SearchModes:
         if seen is not None and near < geo.distance(follower, seen) <= p.lookahead:
             return geo.follow_goal(follower, seen, p.following_distance, 'line_of_sight')
         return None
+
+    def _leader_route(self, free_space):
+        """The way to the leader's goal on the map (a RouteField, kept per map and goal);
+        None without a map, a goal, or a way there."""
+        if free_space is None or self.last_room is None:
+            return None
+        key = (id(free_space), tuple(self.last_room.pose[:2]))
+        if self._route_key != key:
+            field = RouteField(free_space, self.last_room.pose[:2])
+            self._route_key, self._route = key, field if field.valid() else None
+        return self._route
+
+    def _chase_goal(self, inputs):
+        """following_distance behind where the lost leader should be by now on its way from
+        where it was last seen to its goal (CHASE_SHARE of its speed then), facing there;
+        None when it should be arriving (then the goal itself is explore's), or with no way
+        or follower pose."""
+        p, seen, stamp = self.params, self.last_leader, self.tracker.stamp
+        route = self._leader_route(inputs.free_space)
+        if route is None or seen is None or stamp is None or inputs.follower is None:
+            return None
+        points = route.route(seen.x, seen.y)
+        total = sum(math.dist(a, b) for a, b in zip(points, points[1:]))
+        speed = CHASE_SHARE * min(max(self.tracker.speed(), CHASE_MIN_SPEED),
+                                  p.max_leader_speed)
+        ahead = speed * (inputs.now - stamp)
+        if len(points) < 2 or ahead >= total - p.following_distance:
+            return None
+        (x, y), _ = point_along(points, ahead)
+        (gx, gy), heading = point_along(points, max(ahead - p.following_distance, 0.0))
+        if math.hypot(x - gx, y - gy) > 1e-3:
+            heading = math.atan2(y - gy, x - gx)
+        return geo.Pose2D(gx, gy, heading)
+
+    def _chase(self, inputs, room):
+        """One tick of explore after where the leader should be: the goal moved on as the
+        reckoning does, the leader's goal at once when the leader should be arriving."""
+        p = self.params
+        goal = self._explore_goal(inputs)
+        if goal is None:
+            self._start_search(inputs, 'near room %s, where the leader should be arriving'
+                               % room)
+            return
+        if not self._chasing:
+            self._out.append(Note('explore: the leader should be arriving at room %s: driving '
+                                  'there' % room))
+            self._send(goal, inputs.now, 'explore to room %s' % room)
+            return
+        moved = self.last_goal is None or \
+            geo.distance(goal, self.last_goal) >= p.goal_displacement or \
+            geo.heading_difference(goal, self.last_goal) >= p.goal_heading_change
+        if moved and inputs.now - self.last_goal_time >= p.min_goal_interval:
+            self._send(goal, inputs.now, 'explore ' + self._towards(room))
+
+    def _towards(self, room):
+        """Where explore's goal from _explore_goal lies, in words."""
+        if self._chasing:
+            return 'after where the leader should be by now on its way to room %s' % room
+        return 'to room %s' % room
 
     def _explore(self, inputs, ended):
         if self._waiting and self._watch(inputs, ended):
@@ -280,36 +352,39 @@ class SearchModes:
                     self._send(self._via, inputs.now, 'explore where the leader was heading')
                     return
                 how = 'reached' if inputs.nav != NAV_FAILED else 'could not reach'
-                goal = self._explore_goal(inputs.follower)
+                goal = self._explore_goal(inputs)
                 if goal is None:
                     self._start_search(inputs, "%s the end of the leader's trail, near room %s"
                                        % (how, room))
                 else:
                     self._out.append(Note("explore: %s the end of the leader's trail: driving "
-                                          'to room %s' % (how, room)))
-                    self._send(goal, inputs.now, 'explore to room %s' % room)
+                                          '%s' % (how, self._towards(room))))
+                    self._send(goal, inputs.now, 'explore ' + self._towards(room))
                 return
             how = 'reached' if inputs.nav == NAV_SUCCEEDED else 'could not reach'
             self._via = None
-            goal = self._explore_goal(inputs.follower)
+            goal = self._explore_goal(inputs)
             if goal is None:
                 self._start_search(inputs, '%s where the leader was heading, near room %s'
                                    % (how, room))
             else:
-                self._out.append(Note('explore: %s where the leader was heading: driving to '
-                                      'room %s' % (how, room)))
-                self._send(goal, inputs.now, 'explore to room %s' % room)
+                self._out.append(Note('explore: %s where the leader was heading: driving %s'
+                                      % (how, self._towards(room))))
+                self._send(goal, inputs.now, 'explore ' + self._towards(room))
             return
         self._via = None
         if self.last_room != self.explored_room:
             self.explored_room, self.explore_start = self.last_room, inputs.now
             self._failed_at = None
-            goal = self._explore_goal(inputs.follower)
+            goal = self._explore_goal(inputs)
             if goal is not None:
-                self._send(goal, inputs.now, "the leader's goal changed to room %s" % room)
+                self._send(goal, inputs.now, "the leader's goal changed: " + self._towards(room))
             else:
                 self.searched_last_room = ended
                 self._start_search(inputs, "already near room %s, the leader's new goal" % room)
+        elif self._chasing and inputs.nav != NAV_FAILED and \
+                inputs.now - self.explore_start <= self.params.explore_timeout:
+            self._chase(inputs, room)
         elif inputs.nav == NAV_SUCCEEDED:
             self.searched_last_room = ended
             self._start_search(inputs, 'reached room %s without seeing the marker' % room)
@@ -332,9 +407,9 @@ class SearchModes:
             else:
                 self._out.append(Velocity(0.0, 0.0))
                 self._failed_at = None
-                goal = self._explore_goal(inputs.follower)
+                goal = self._explore_goal(inputs)
                 if goal is None:
                     self._start_search(inputs, 'explore goal to room %s failed and the follower '
                                        'is near it' % room)
                 else:
-                    self._send(goal, inputs.now, 'explore to room %s again' % room)
+                    self._send(goal, inputs.now, 'explore %s again' % self._towards(room))
