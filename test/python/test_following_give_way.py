@@ -1,10 +1,12 @@
 """Giving way (following.give_way and the machine's use of it), with a fake clock."""
 import math
 
+import numpy as np
 import pytest
 
 from leader_follower.following.give_way import (
     ASIDE_BACK, ASIDE_SIDE, GiveWay, OwnTrail, aside_spot, drop_passed, reverse_steer)
+from leader_follower.following.free_space import FreeSpace as MapFreeSpace
 from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.viewing import bearing_error
 from leader_follower.following.types import (
@@ -333,7 +335,8 @@ def test_an_episode_end_starts_a_watch_but_not_after_a_timeout():
     assert not timing.watching(t)
 
 
-def passing_run(params, lost_from, until, leader_at, follower=Pose2D(2.0, 0.0, 0.0)):
+def passing_run(params, lost_from, until, leader_at, follower=Pose2D(2.0, 0.0, 0.0),
+                free_space=None):
     """The machine with its own trail behind it; detections of leader_at(t) until
     lost_from; the follower turns (and backs) as commanded. (machine, outputs per tick,
     follower poses per tick)."""
@@ -344,7 +347,7 @@ def passing_run(params, lost_from, until, leader_at, follower=Pose2D(2.0, 0.0, 0
         seen = t < lost_from
         tick = machine.step(Inputs(t, follower, leader_at(t) if seen else None,
                                    t - 0.05 if seen else None, WEST_ROOM, False, NAV_IDLE,
-                                   1.0, 1.0))
+                                   1.0, 1.0, free_space))
         velocities = of_kind(tick, Velocity)
         command = velocities[-1] if velocities else command
         yaw = follower.yaw + command.angular * 0.1
@@ -387,6 +390,18 @@ def test_the_watch_ends_after_give_way_watch_and_the_search_follows():
                for n in notes)
     changes = [c for tick in out for c in tick if isinstance(c, ModeChange)]
     assert changes and changes[0].mode == ROTATE_SEARCH
+
+
+def test_the_watch_ends_once_the_map_hides_the_leader_driven_on():
+    p = FollowerParams()
+    cells = np.zeros((60, 80), dtype=int)
+    cells[23:30, 40:57] = 100             # a wall x 1.0-1.85, y 0.15-0.45, beside the way
+    space = MapFreeSpace(cells, 0.05, -1.0, -1.0)
+    _, out, _ = passing_run(p, 7.0, 7.0 + p.give_way_watch, going_by, free_space=space)
+    ends = [(k, c.text) for k, tick in enumerate(out) for c in tick
+            if isinstance(c, Note) and c.text.startswith('watching the leader go by ends')]
+    assert ends and 'where the map hides it' in ends[0][1]
+    assert 0.1 * ends[0][0] < 7.0 + p.give_way_watch - 0.5
 
 
 def test_while_backing_the_follower_turns_towards_a_leader_off_the_cameras_axis():

@@ -276,6 +276,12 @@ class FollowerMachine(SearchModes):
                 inputs.now, 'marker lost for %.2f s, %.2f m from the leader driven on'
                 % (age, geo.distance(inputs.follower, leader)))))
             return False
+        if self._hidden(inputs.follower, leader):
+            # behind a pillar or round a corner by now: the trail, not a turn, finds it
+            self._out.append(Note(give_way.stop_watching(
+                inputs.now, 'marker lost for %.2f s, the leader driven on where the map hides '
+                'it' % age)))
+            return False
         if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
             self._cancel(inputs.nav, 'watching the leader go by')
         if not self._face_by(inputs, leader, p.face_tolerance):
