@@ -65,13 +65,19 @@ def test_length_is_bounded():
     assert trail.length() <= 5.0 + 1e-9 and trail.end() == pytest.approx((19.9, 0.0))
 
 
-def test_a_leader_that_turned_back_past_the_follower_is_not_followed_round_the_loop():
-    # the leader drove 3 m east, turned and came back west 0.6 m beside the follower
+def there_and_back_trail():
+    """3 m east from x 1.0, then 4.5 m back west 0.6 m to the north."""
     trail = Trail(spacing=0.15)
     for i in range(31):
         trail.add(1.0 + 0.1 * i, 0.0)
     for i in range(46):
         trail.add(4.0 - 0.1 * i, 0.6)
+    return trail
+
+
+def test_a_leader_that_turned_back_past_the_follower_is_not_followed_round_the_loop():
+    # the leader drove 3 m east, turned and came back west 0.6 m beside the follower
+    trail = there_and_back_trail()
     follower = Pose2D(0.9, 0.0, 0.0)
     trail.prune(follower)
     assert trail.points and all(x < 0.5 for x, _ in trail.points)
@@ -85,11 +91,7 @@ def test_a_leader_that_turned_back_past_the_follower_is_not_followed_round_the_l
 
 def test_a_leader_that_drove_round_a_pillar_is_followed_round_it():
     # east 3 m, then back west 0.6 m beside the follower, but a pillar hides those crumbs
-    trail = Trail(spacing=0.15)
-    for i in range(31):
-        trail.add(1.0 + 0.1 * i, 0.0)
-    for i in range(46):
-        trail.add(4.0 - 0.1 * i, 0.6)
+    trail = there_and_back_trail()
     seen = []
 
     def hidden(here, crumb):

@@ -67,6 +67,18 @@ class MoveBaseTest(unittest.TestCase):
     def speed(self):
         return math.hypot(self.truth.twist.twist.linear.x, self.truth.twist.twist.linear.y)
 
+    def ahead_on_plan(self, distance):
+        """The point `distance` along the latest global plan from the robot's position."""
+        poses = [(p.pose.position.x, p.pose.position.y) for p in self.plans[-1].poses]
+        here = self.position()
+        start = min(range(len(poses)), key=lambda i: math.dist(poses[i], here))
+        walked = 0.0
+        for i in range(start + 1, len(poses)):
+            walked += math.dist(poses[i - 1], poses[i])
+            if walked >= distance:
+                return poses[i]
+        return poses[-1]
+
     def position(self):
         p = self.truth.pose.pose.position
         return p.x, p.y
@@ -134,15 +146,21 @@ class MoveBaseTest(unittest.TestCase):
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.other.send_goal(goal_at(2.0, 2.5))
         wait_for(lambda: self.speed() > 0.12, 'the leader to drive')
+        # The new goal lies on the way being driven: one whose way sets off in another
+        # direction is rightly turned to on the spot (rotate_to_heading_angle).
+        x, y = self.ahead_on_plan(1.5)
         start = rospy.get_time()
-        self.client.send_goal(goal_at(3.0, 1.8))
+        self.client.send_goal(goal_at(x, y))
         wait_for(lambda: self.other.get_state() == GoalStatus.PREEMPTED, 'the first goal preempted')
         speeds = []
         until = start + 1.5
         while rospy.get_time() < until:
-            speeds.append(self.speed())
+            speeds.append((rospy.get_time(), self.speed()))
             self.sim_sleep(0.05)
-        self.assertGreater(min(speeds), 0.05, 'the robot stopped between goals')
+        slowest = min(speeds, key=lambda sample: sample[1])
+        self.assertGreater(slowest[1], 0.05, 'the robot stopped between goals (%.3f m/s at '
+                           '%.2f s, the goal (%.2f, %.2f) sent at %.2f s)'
+                           % (slowest[1], slowest[0], x, y, start))
         wait_for(lambda: self.client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
                  'the second goal to end')
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED,
