@@ -81,6 +81,7 @@ class FollowerMachine(SearchModes):
         self._via_short = params.following_distance   # that far short of its end
         self._chasing = False         # explore drives after where the leader should be
         self._route_key = self._route = None   # the way to the leader's goal, of which map
+        self._chase_key = self._chase_way = None   # (points, length) from where last seen
         self._turning = False         # a view turn is under way (direct velocity)
         self._turn_end = None         # when the latest view turn ended
         self._out = []

@@ -279,8 +279,12 @@ class SearchModes:
         route = self._leader_route(inputs.free_space)
         if route is None or seen is None or stamp is None or inputs.follower is None:
             return None
-        points = route.route(seen.x, seen.y)
-        total = sum(math.dist(a, b) for a, b in zip(points, points[1:]))
+        key = (route, seen.x, seen.y)
+        if self._chase_key != key:   # one walk down the field per loss, not one per tick
+            points = route.route(seen.x, seen.y)
+            self._chase_key = key
+            self._chase_way = points, sum(math.dist(a, b) for a, b in zip(points, points[1:]))
+        points, total = self._chase_way
         speed = CHASE_SHARE * min(max(self.tracker.speed(), CHASE_MIN_SPEED),
                                   p.max_leader_speed)
         ahead = speed * (inputs.now - stamp)
