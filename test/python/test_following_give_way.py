@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 
 from leader_follower.following.give_way import (
-    ASIDE_BACK, ASIDE_SIDE, GiveWay, OwnTrail, aside_spot, drop_passed, reverse_steer)
+    ASIDE_BACK, ASIDE_SIDE, GOAL_KEEP, REFUGE_REACHED, STUCK_LEFT, GiveWay, OwnTrail, aside_spot,
+    drop_passed, path_steer, reverse_steer)
+from leader_follower.following.refuge import OFF
 from leader_follower.following.free_space import FreeSpace as MapFreeSpace
 from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.viewing import bearing_error
@@ -189,7 +191,7 @@ def test_the_machine_backs_away_from_a_leader_coming_back_and_logs_why():
     assert not [c for tick in out for c in tick if isinstance(c, ModeChange)]
 
 
-def test_the_machine_gives_way_to_a_stuck_leader_and_ends_when_the_marker_is_lost():
+def test_the_machine_gives_way_to_a_stuck_leader_and_ends_when_the_marker_is_lost_long():
     p = FollowerParams()
     machine = FollowerMachine(p, start_time=0.0)
     follower, leader = Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, math.pi)
@@ -203,7 +205,13 @@ def test_the_machine_gives_way_to_a_stuck_leader_and_ends_when_the_marker_is_los
     assert machine.give_way.active
     assert any(isinstance(c, Note) and 'has not moved towards room west' in c.text for c in out)
     t, ends = 12.0, []
-    while t < 12.0 + p.predict_limit + 0.5:
+    # a stuck leader turns on the spot in its recovery: through lost_timeout, not only
+    # predict_limit, the episode goes on
+    while t < 12.0 + p.lost_timeout - 0.2:
+        machine.step(Inputs(t, follower, None, None, WEST_ROOM, False, NAV_IDLE, 1.0, 1.0))
+        t += 0.1
+    assert machine.give_way.active and p.lost_timeout > p.predict_limit + 1.0
+    while t < 12.0 + p.lost_timeout + 0.5:
         ends += [c.text for c in machine.step(Inputs(t, follower, None, None, WEST_ROOM, False,
                                                      NAV_IDLE, 1.0, 1.0)) if isinstance(c, Note)]
         t += 0.1
@@ -535,3 +543,109 @@ def test_while_watching_the_follower_follows_on_from_where_it_stands():
     assert machine.trail.points[0][0] < -0.6      # the crumbs it went by beside are gone
     goals = of_kind(out, SendGoal)
     assert goals and goals[-1].pose.x < 0          # the goal lies west, towards the leader
+
+
+def stuck_for(give_way, t_end, follower, leader, goal=EAST_ROOM):
+    t = 0.0
+    while t < t_end:
+        give_way.observe(t, follower, leader, goal)
+        t += 0.1
+    return t
+
+
+def test_a_stuck_leader_stays_on_the_way_at_any_distance_until_it_got_going():
+    p = FollowerParams()
+    give_way = GiveWay(p)
+    follower, leader = Pose2D(0.0, 0.0, 0.0), Pose2D(1.0, 0.0, 0.0)
+    t = stuck_for(give_way, p.give_way_stuck_time + 0.5, follower, leader)
+    assert 'has not moved towards room east' in give_way.on_way(t, follower, leader, (0, 0))
+    far = Pose2D(-3.0, 0.0, 0.0)            # the follower went far off, the leader still there
+    assert 'still stuck at (1.00, 0.00)' in give_way.on_way(t, far, leader, (0.0, 0.0))
+    assert give_way.stuck
+    going = leader._replace(x=1.0 + STUCK_LEFT + 0.05)
+    assert give_way.on_way(t, far, going, (0.2, 0.0)) is None and not give_way.stuck
+    # a new goal ends it too
+    again = GiveWay(p)
+    t = stuck_for(again, p.give_way_stuck_time + 0.5, follower, leader)
+    assert again.on_way(t, follower, leader, (0.0, 0.0)) is not None and again.stuck
+    again.observe(t, follower, leader, WEST_ROOM)
+    assert again.on_way(t, far, leader, (0.0, 0.0)) is None and not again.stuck
+
+
+def test_path_steer_backs_to_a_point_behind_and_drives_to_one_ahead():
+    here = Pose2D(0.0, 0.0, 0.0)
+    assert path_steer(here, (-1.0, 0.0), 0.15) == reverse_steer(here, (-1.0, 0.0), 0.15)
+    linear, angular = path_steer(here, (1.0, 0.5), 0.15)
+    assert linear == 0.15 and angular > 0.0
+    assert path_steer(here, (1.0, 0.0), 0.15) == (0.15, 0.0)
+
+
+EAST_DOOR = parse_leader_goal(['east', [7.0, 2.0, 0, 0, 0, 0, 1]])
+
+
+def doorway_map():
+    """8 x 4 m: a wall at x in [3.0, 3.2] with a 0.85 m doorway at y in [1.6, 2.45]."""
+    cells = np.zeros((80, 160), dtype=int)
+    cells[:, 60:64] = 100
+    cells[32:49, 60:64] = 0
+    cells[[0, -1], :] = 100
+    cells[:, [0, -1]] = 100
+    return MapFreeSpace(cells, 0.05, 0.0, 0.0)
+
+
+def test_a_stuck_episode_drives_off_the_leaders_whole_way_and_stands_there():
+    # the leader in the west room, its goal in the east room; the follower in the doorway
+    p = FollowerParams()
+    give_way, space = GiveWay(p), doorway_map()
+    leader = Pose2D(2.0, 2.0, 0.0)
+    follower = Pose2D(3.1, 2.0, math.pi)
+    t = stuck_for(give_way, p.give_way_stuck_time + 0.2, follower, leader, EAST_DOOR)
+    events, commands = [], []
+    for _ in range(300):
+        give_way.observe(t, follower, leader, EAST_DOOR)
+        command, news = give_way.step(t, follower, leader, (0.0, 0.0), 1.0, space, 1.0)
+        events += news
+        commands.append(command)
+        v, w = command
+        yaw = follower.yaw + w * 0.1
+        follower = Pose2D(follower.x + v * 0.1 * math.cos(yaw),
+                          follower.y + v * 0.1 * math.sin(yaw), yaw)
+        t += 0.1
+    assert 'off its way to its goal' in events[0] and give_way.active
+    assert abs(follower.y - 2.0) >= OFF - REFUGE_REACHED - 0.1
+    assert space.clear(follower.x, follower.y, 0.25)
+    assert commands[-1] == (0.0, 0.0)        # reached: it stands (the machine faces the leader)
+    # the leader gets going past it: the episode ends after hold
+    leader = Pose2D(2.0 + STUCK_LEFT + 0.2, 2.0, 0.0)
+    for _ in range(int(p.give_way_hold / 0.1) + 3):
+        give_way.observe(t, follower, leader, EAST_DOOR)
+        command, news = give_way.step(t, follower, leader, (0.2, 0.0), 1.0, space, 1.0)
+        events += news
+        t += 0.1
+    assert not give_way.active and events[-1].startswith('giving way ends')
+
+
+def test_a_stuck_episode_stands_with_no_room_the_way_it_would_drive():
+    p = FollowerParams()
+    give_way, space = GiveWay(p), doorway_map()
+    leader, follower = Pose2D(2.0, 2.0, 0.0), Pose2D(3.1, 2.0, math.pi)
+    t = stuck_for(give_way, p.give_way_stuck_time + 0.2, follower, leader, EAST_DOOR)
+    command, _ = give_way.step(t, follower, leader, (0.0, 0.0), 0.05, space, 0.05)
+    assert give_way.active and command == (0.0, 0.0)
+
+
+def test_backing_along_the_trail_stops_short_of_the_leaders_goal():
+    # the follower came east from x = 0; the leader's goal lies behind it at x = 1.5
+    give_way = GiveWay(FollowerParams())
+    behind = parse_leader_goal(['behind', [1.5, 0.0, 0, 0, 0, 1, 0]])
+    walked(give_way, [(0.05 * k, 0.0) for k in range(61)], goal=behind)
+    x, t = 3.0, 10.0
+    leader, towards = Pose2D(4.2, 0.0, math.pi), (-0.2, 0.0)
+    for _ in range(200):
+        give_way.observe(t, Pose2D(x, 0.0, 0.0), leader, behind)
+        command, _ = give_way.step(t, Pose2D(x, 0.0, 0.0), leader, towards, None)
+        x += command.linear * 0.1
+        t += 0.1
+        leader = leader._replace(x=x + 1.2)
+    assert give_way.active and command == (0.0, 0.0)
+    assert GOAL_KEEP - 0.05 <= x - 1.5 < GOAL_KEEP

@@ -15,6 +15,16 @@ class FreeSpace:
         self.free = (cells >= 0) & (cells < OCCUPIED)
         self.resolution, self.origin = float(resolution), (float(origin_x), float(origin_y))
 
+    def without(self, x, y, radius):
+        """A copy in which the disc of radius round (x, y) is not free (a robot stands there)."""
+        other = FreeSpace.__new__(FreeSpace)
+        other.resolution, other.origin = self.resolution, self.origin
+        height, width = self.free.shape
+        cols = self.origin[0] + (np.arange(width) + 0.5) * self.resolution - x
+        rows = self.origin[1] + (np.arange(height) + 0.5) * self.resolution - y
+        other.free = self.free & (np.hypot(cols[None, :], rows[:, None]) > radius)
+        return other
+
     def clear(self, x, y, radius):
         """True when every cell within radius of (x, y) is known and free (and in the map)."""
         res, (ox, oy) = self.resolution, self.origin

@@ -9,26 +9,35 @@ follower is on the leader's way when the leader is within `distance` and either
   `stuck_time` and has moved less than `stuck_motion` in that time (its move_base finds
   no way: in a narrow place the follower is the likely obstacle).
 During an episode the leader stays on the way up to `margin` farther (distance and
-lateral), so that noise round a threshold does not start and end episodes in turn.
+lateral), so that noise round a threshold does not start and end episodes in turn. A
+leader found stuck stays stuck, at any distance, until it is seen STUCK_LEFT from where it
+was found so or its goal changes: the follower keeps off its way until it has got going.
 Then the follower reverses along the way it came (its own breadcrumbs) at `speed`, so that
 its camera keeps facing the leader, at most `max_back` m per episode and only with room
 behind it (min_backoff_clearance of the laser's rear clearance; move_base checks every
-such command against the footprint too). With no trail behind it (it has not moved yet)
+such command against the footprint too), and never to within GOAL_KEEP of the leader's
+goal: standing there, it would be in the way again. With no trail behind it (it has not moved yet)
 it backs aside instead: to a spot behind it and off the leader's line, free on the map.
+For a stuck leader it goes instead, backing or forward, whichever way the next point of
+the way lies, to a refuge off the leader's whole way to its goal (following.refuge, with
+the map; the laser's clearance that way checked), and stands there facing the leader.
 The episode ends when the leader has not been on the way for `hold` s (meanwhile the
 follower stands, facing it as it goes by), or after `timeout` s (then none starts for
 `timeout` s); the state machine ends it too when the marker has not been seen for
-predict_limit. After an episode the follower watches the leader go by for `watch` s: it
-keeps turning towards it, and while the marker is lost (a leader passing beside is too
-near and edge-on to be seen) towards where it drives on (extrapolate), for as long as the
-marker has been lost for at most `watch` s (past the `watch` s, too, when the marker was
-lost within them). Meanwhile the crumbs of the leader's trail within `lateral` + `margin`
-of the follower are dropped (drop_passed), so that it follows the leader on from where
-it stands rather than via the spots where the leader went by. Time comes in as an
-argument, so unit tests drive it with a fake clock.
+predict_limit (lost_timeout for a stuck leader: turning on the spot in its move_base's
+recovery it shows its marker only now and then). After an episode the follower watches
+the leader go by for `watch` s: it keeps turning towards it, and while the marker is lost
+(a leader passing beside is too near and edge-on to be seen) towards where it drives on
+(extrapolate), for as long as the marker has been lost for at most `watch` s (past the
+`watch` s, too, when the marker was lost within them). Meanwhile the crumbs of the
+leader's trail within `lateral` + `margin` of the follower are dropped (drop_passed), so
+that it follows the leader on from where it stands rather than via the spots where the
+leader went by. Time comes in as an argument, so unit tests drive it with a fake clock.
 """
 import math
 from collections import deque, namedtuple
+
+from leader_follower.following.refuge import refuge_path
 
 GiveWayCommand = namedtuple('GiveWayCommand', 'linear angular')
 
@@ -41,6 +50,9 @@ ASIDE_BACK = 0.6      # m behind the follower, the spot it backs aside to withou
 ASIDE_SIDE = 0.4      # m off the leader's line (beyond where the follower is), that spot
 ASIDE_CLEARANCE = 0.25  # m of free map round that spot (the Waffle's circumscribed radius)
 ASIDE_REACHED = 0.15  # m, nearer than this the spot is reached
+REFUGE_REACHED = 0.25  # m, nearer than this the refuge is reached
+STUCK_LEFT = 0.6      # m from where it was found stuck: the leader has got going
+GOAL_KEEP = 0.9       # m, backing does not bring the follower nearer the leader's goal than this
 
 
 class OwnTrail:
@@ -92,6 +104,17 @@ def aside_spot(follower, leader, velocity, free_space=None):
     return None
 
 
+def path_steer(follower, target, speed):
+    """(linear, angular) towards target along an arc: backing when it lies behind the
+    robot (reverse_steer), else forward (pure pursuit)."""
+    dx, dy = target[0] - follower.x, target[1] - follower.y
+    c, s = math.cos(follower.yaw), math.sin(follower.yaw)
+    x, y = c * dx + s * dy, -s * dx + c * dy
+    if x <= 0.0:
+        return reverse_steer(follower, target, speed)
+    return speed, max(-1.0, min(1.0, speed * 2.0 * y / (x * x + y * y)))
+
+
 def drop_passed(points, follower, reach):
     """Drop the crumbs of the leader's trail (a list, oldest first) up to the last one
     within reach of the follower, keeping the latest: laid as the leader went by beside
@@ -139,6 +162,8 @@ class GiveWay:
         self._goal_time = None     # when it was first seen
         self._history = deque()    # (t, x, y) of the leader, for stuck_time
         self._aside = None         # the spot backed aside to in this episode (no trail)
+        self._stuck_at = None      # (x, y, goal) where the leader was found stuck
+        self._refuge = None        # this episode's way to a refuge, refuge first ([]: none)
         self.watch_start = None    # when the latest episode ended: watching the leader go by
 
     def observe(self, now, follower, leader, goal):
@@ -158,6 +183,9 @@ class GiveWay:
     def on_way(self, now, follower, leader, velocity):
         """Why the follower stands on the leader's way, or None."""
         p = self.params
+        still = self._still_stuck(leader)
+        if still is not None:
+            return still
         margin = p.give_way_margin if self.active else 0.0
         gap = math.dist((follower.x, follower.y), (leader.x, leader.y))
         if gap > p.give_way_distance + margin or gap < 1e-6:
@@ -177,8 +205,24 @@ class GiveWay:
                     'off its line)' % (closing, gap, off)
         stuck = self._stuck(now, leader)
         if stuck is not None:
+            self._stuck_at = (leader.x, leader.y, self._goal)
             return stuck + ', %.2f m from the follower' % gap
         return None
+
+    @property
+    def stuck(self):
+        """The leader was found stuck and has not got going since."""
+        return self._stuck_at is not None
+
+    def _still_stuck(self, leader):
+        if self._stuck_at is None:
+            return None
+        x, y, goal = self._stuck_at
+        if goal != self._goal or math.dist((x, y), (leader.x, leader.y)) >= STUCK_LEFT:
+            self._stuck_at = None
+            return None
+        return 'the leader is still stuck at (%.2f, %.2f) on its way to room %s' \
+            % (x, y, goal[0])
 
     def _stuck(self, now, leader):
         p = self.params
@@ -199,10 +243,13 @@ class GiveWay:
         return 'the leader has not moved towards room %s for %.1f s (moved %.2f m)' \
             % (self._goal[0], now - self._goal_time, moved)
 
-    def step(self, now, follower, leader, velocity, rear_clearance, free_space=None):
+    def step(self, now, follower, leader, velocity, rear_clearance, free_space=None,
+             front_clearance=None):
         """(command or None, events): a GiveWayCommand while giving way, None otherwise;
         events are the texts of an episode's start and end, for the log. free_space
-        (following.free_space.FreeSpace, or None) checks the spot backed aside to."""
+        (following.free_space.FreeSpace, or None) checks the spot backed aside to and finds
+        the refuge from a stuck leader; rear_clearance and front_clearance (m, laser, or
+        None) are the room behind and ahead."""
         p, events = self.params, []
         why = self.on_way(now, follower, leader, velocity)
         if not self.active:
@@ -211,9 +258,15 @@ class GiveWay:
                 return None, events
             self.active, self.reason, self.start = True, why, now
             self.backed, self._last_xy, self._off_since = 0.0, None, None
-            self._aside, self.watch_start = None, None
+            self._aside, self.watch_start, self._refuge = None, None, None
+            self._find_refuge(follower, leader, free_space)
             how = 'backing along its own trail' if self.trail.points else 'backing aside'
+            if self._refuge:
+                how = 'to (%.2f, %.2f), off its way to its goal' % self._refuge[0]
             events.append('giving way: %s: %s' % (why, how))
+        elif self._refuge is None and self._find_refuge(follower, leader, free_space):
+            events.append('giving way: %s: to (%.2f, %.2f), off its way to its goal'
+                          % ((why,) + self._refuge[0]))
         if self._last_xy is not None:
             self.backed += math.dist(self._last_xy, (follower.x, follower.y))
         self._last_xy = (follower.x, follower.y)
@@ -232,13 +285,49 @@ class GiveWay:
             events.append(self.end(now, 'giving way took longer than %.0f s'
                                    % p.give_way_timeout))
             return None, events
-        target = self.trail.behind(follower.x, follower.y, LOOKAHEAD)
-        if target is None:
-            target = self._aside_target(follower, leader, velocity, free_space)
-        room = rear_clearance is None or rear_clearance >= p.min_backoff_clearance
-        if target is None or self.backed >= p.give_way_max_back or not room:
+        if self._refuge:
+            target = self._refuge_target(follower)
+            command = target and path_steer(follower, target, p.give_way_speed)
+        else:
+            target = self.trail.behind(follower.x, follower.y, LOOKAHEAD)
+            if target is None:
+                target = self._aside_target(follower, leader, velocity, free_space)
+            command = None if target is None or self.backed >= p.give_way_max_back or \
+                self._onto_goal(follower, target) else \
+                reverse_steer(follower, target, p.give_way_speed)
+        if command is None:
             return GiveWayCommand(0.0, 0.0), events
-        return GiveWayCommand(*reverse_steer(follower, target, p.give_way_speed)), events
+        # backing (and turning on the spot to back) needs room behind, driving room ahead
+        clearance = front_clearance if command[0] > 0.0 else rear_clearance
+        if clearance is not None and clearance < p.min_backoff_clearance:
+            return GiveWayCommand(0.0, 0.0), events
+        return GiveWayCommand(*command), events
+
+    def _onto_goal(self, follower, target):
+        """The follower is within GOAL_KEEP of the leader's goal and target is nearer it:
+        where the leader is going, it would be in the way."""
+        if self._goal is None:
+            return False
+        goal, here = self._goal[1][:2], (follower.x, follower.y)
+        return math.dist(here, goal) < GOAL_KEEP and math.dist(target, goal) < math.dist(here, goal)
+
+    def _find_refuge(self, follower, leader, free_space):
+        """Once an episode, with the leader found stuck and a map: the way to a refuge off
+        its way; True when there is one."""
+        if self._stuck_at is None or free_space is None:
+            return False
+        self._refuge = refuge_path(free_space, follower, leader, self._stuck_at[2][1][:2]) or []
+        return bool(self._refuge)
+
+    def _refuge_target(self, follower):
+        """The point of the way to the refuge to steer to (at least LOOKAHEAD away, or the
+        refuge itself), None once the refuge is reached."""
+        points, here = self._refuge, (follower.x, follower.y)
+        while len(points) > 1 and math.dist(points[-1], here) < LOOKAHEAD:
+            points.pop()
+        if math.dist(points[0], here) < REFUGE_REACHED:
+            return None
+        return points[-1]
 
     def _aside_target(self, follower, leader, velocity, free_space):
         """The spot to back aside to (chosen once an episode), None when there is none or

@@ -233,7 +233,7 @@ class FollowerMachine(SearchModes):
         was, p = self.give_way.active, self.params
         command, events = self.give_way.step(inputs.now, inputs.follower, leader,
                                              self.tracker.velocity, inputs.rear_clearance,
-                                             inputs.free_space)
+                                             inputs.free_space, inputs.front_clearance)
         for text in events:
             self._out.append(Note(text))
         if command is None:
@@ -256,13 +256,15 @@ class FollowerMachine(SearchModes):
 
     def _end_give_way(self, inputs, age):
         """The marker lost while giving way: go on with the predicted leader for
-        predict_limit, then end the episode; then, while watching the leader go by, face
+        predict_limit (lost_timeout for a stuck leader, which turns on the spot in its
+        recovery), then end the episode; then, while watching the leader go by, face
         where it drives on (the marker lost for at most give_way_watch). True meanwhile."""
         p, give_way = self.params, self.give_way
         if not give_way.active and not give_way.watching(inputs.now, age):
             return False
         if give_way.active:
-            if age is not None and age <= p.predict_limit and inputs.follower is not None:
+            limit = p.lost_timeout if give_way.stuck else p.predict_limit
+            if age is not None and age <= limit and inputs.follower is not None:
                 return self._give_way(inputs, self.tracker.estimate(inputs.now))
             self._out.append(Note(give_way.end(inputs.now, 'marker lost for %.2f s'
                                                % (age or 0.0))))

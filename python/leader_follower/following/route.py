@@ -24,7 +24,8 @@ class RouteField:
         self.cell, self.origin = self.step * res, free_space.origin
         room = cv2.distanceTransform(free_space.free.astype(np.uint8), cv2.DIST_L2, 5) * res
         half = self.step // 2
-        self.passable = room[half::self.step, half::self.step] >= clearance
+        self.room = room[half::self.step, half::self.step]   # m to the nearest obstacle
+        self.passable = self.room >= clearance
         self.distance = np.full(self.passable.shape, np.inf)
         start = self._snap(*goal)
         if start is None:
@@ -45,28 +46,28 @@ class RouteField:
     def valid(self):
         return bool(np.isfinite(self.distance).any())
 
-    def _index(self, x, y):
+    def index(self, x, y):
         return (int(math.floor((y - self.origin[1]) / self.cell)),
                 int(math.floor((x - self.origin[0]) / self.cell)))
 
-    def _centre(self, index):
+    def centre(self, index):
         return (self.origin[0] + (index[1] + 0.5) * self.cell,
                 self.origin[1] + (index[0] + 0.5) * self.cell)
 
-    def _inside(self, index):
+    def inside(self, index):
         rows, cols = self.passable.shape
         return 0 <= index[0] < rows and 0 <= index[1] < cols
 
     def _snap(self, x, y):
         """The passable cell of (x, y), else the nearest one within SNAP; None when none."""
-        here = self._index(x, y)
+        here = self.index(x, y)
         reach = int(math.ceil(SNAP / self.cell))
         best, best_gap = None, math.inf
         for dr in range(-reach, reach + 1):
             for dc in range(-reach, reach + 1):
                 index = (here[0] + dr, here[1] + dc)
                 gap = math.hypot(dr, dc) * self.cell
-                if gap <= SNAP and gap < best_gap and self._inside(index) and \
+                if gap <= SNAP and gap < best_gap and self.inside(index) and \
                         self.passable[index]:
                     best, best_gap = index, gap
         return best
@@ -85,13 +86,13 @@ class RouteField:
         points, along = [(x, y)], 0.0
         while self.distance[index] > 0.0 and along < length:
             best = min(((index[0] + dr, index[1] + dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)
-                        if (dr or dc) and self._inside((index[0] + dr, index[1] + dc))),
+                        if (dr or dc) and self.inside((index[0] + dr, index[1] + dc))),
                        key=lambda k: (self.distance[k], abs(k[0] - index[0]) +
                                       abs(k[1] - index[1])))
             if not self.distance[best] < self.distance[index]:
                 break
             index = best
-            centre = self._centre(index)
+            centre = self.centre(index)
             along += math.dist(points[-1], centre)
             points.append(centre)
         return points
