@@ -574,10 +574,14 @@ def test_a_stuck_leader_stays_on_the_way_at_any_distance_until_it_got_going():
 
 def test_path_steer_backs_to_a_point_behind_and_drives_to_one_ahead():
     here = Pose2D(0.0, 0.0, 0.0)
-    assert path_steer(here, (-1.0, 0.0), 0.15) == reverse_steer(here, (-1.0, 0.0), 0.15)
-    linear, angular = path_steer(here, (1.0, 0.5), 0.15)
-    assert linear == 0.15 and angular > 0.0
-    assert path_steer(here, (1.0, 0.0), 0.15) == (0.15, 0.0)
+    assert path_steer(here, (-1.0, 0.0), 0.15, False) == (-0.15, 0.0, True)
+    linear, angular, backing = path_steer(here, (-1.0, 0.5), 0.15)
+    assert (linear, backing) == (-0.15, True) and angular < 0.0   # the rear swings left
+    linear, angular, backing = path_steer(here, (1.0, 0.5), 0.15)
+    assert (linear, backing) == (0.15, False) and angular > 0.0
+    # beside the robot: on the way it went
+    assert path_steer(here, (0.05, 0.6), 0.15, True)[0] == -0.15
+    assert path_steer(here, (-0.05, 0.6), 0.15, False)[0] == 0.15
 
 
 EAST_DOOR = parse_leader_goal(['east', [7.0, 2.0, 0, 0, 0, 0, 1]])
@@ -649,3 +653,40 @@ def test_backing_along_the_trail_stops_short_of_the_leaders_goal():
         leader = leader._replace(x=x + 1.2)
     assert give_way.active and command == (0.0, 0.0)
     assert GOAL_KEEP - 0.05 <= x - 1.5 < GOAL_KEEP
+
+
+def test_the_machine_drives_to_the_refuge_without_turning_to_the_leader_and_loses_it_later():
+    # the leader stuck in the west room; the follower in the doorway, facing it
+    p = FollowerParams()
+    machine, space = FollowerMachine(p, start_time=0.0), doorway_map()
+    leader = Pose2D(2.0, 2.0, 0.0)
+    follower = Pose2D(3.1, 2.0, math.pi)
+    t, notes, turns, seen_until = 0.0, [], 0, None
+    while t < 40.0:
+        sees = seen_until is None or t <= seen_until
+        inputs = Inputs(t, follower, leader if sees else None, t - 0.05 if sees else None,
+                        EAST_DOOR, False, NAV_IDLE, 1.0, 1.0, space, 1.0)
+        out = machine.step(inputs)
+        notes += [c.text for c in out if isinstance(c, Note)]
+        if machine.give_way.travelling and seen_until is None:
+            seen_until = t          # lost on the way: it goes on
+        for c in out:
+            if isinstance(c, Velocity):
+                turns += c.linear == 0.0 and c.angular != 0.0 and machine.give_way.travelling
+                yaw = follower.yaw + c.angular * 0.1
+                follower = Pose2D(follower.x + c.linear * 0.1 * math.cos(yaw),
+                                  follower.y + c.linear * 0.1 * math.sin(yaw), yaw)
+        if machine.give_way.arrived is not None:
+            break
+        t += 0.1
+    assert any('off its way to its goal' in n for n in notes)
+    assert machine.give_way.arrived is not None and turns == 0
+    assert abs(follower.y - 2.0) >= OFF - REFUGE_REACHED - 0.1
+    arrived = machine.give_way.arrived
+    while machine.give_way.active and t < arrived + p.lost_timeout + 1.0:
+        t += 0.1
+        notes += [c.text for c in machine.step(Inputs(
+            t, follower, None, None, EAST_DOOR, False, NAV_IDLE, 1.0, 1.0, space, 1.0))
+            if isinstance(c, Note)]
+    assert not machine.give_way.active and t >= arrived + p.lost_timeout - 1e-6
+    assert any(n.startswith('giving way ends: marker lost') for n in notes)

@@ -52,6 +52,7 @@ ASIDE_CLEARANCE = 0.25  # m of free map round that spot (the Waffle's circumscri
 ASIDE_REACHED = 0.15  # m, nearer than this the spot is reached
 REFUGE_REACHED = 0.25  # m, nearer than this the refuge is reached
 STUCK_LEFT = 0.6      # m from where it was found stuck: the leader has got going
+PATH_SIDE = 0.1       # m: a point this near the robot's side keeps it driving the way it went
 GOAL_KEEP = 0.9       # m, backing does not bring the follower nearer the leader's goal than this
 
 
@@ -104,15 +105,20 @@ def aside_spot(follower, leader, velocity, free_space=None):
     return None
 
 
-def path_steer(follower, target, speed):
-    """(linear, angular) towards target along an arc: backing when it lies behind the
-    robot (reverse_steer), else forward (pure pursuit)."""
+def path_steer(follower, target, speed, backing=True):
+    """(linear, angular, backing) along the arc through target that is tangent to the
+    robot's axis (pure pursuit): backing when target lies behind the robot, forward when
+    it lies ahead, the way it went (backing) when it lies within PATH_SIDE of its side."""
     dx, dy = target[0] - follower.x, target[1] - follower.y
     c, s = math.cos(follower.yaw), math.sin(follower.yaw)
     x, y = c * dx + s * dy, -s * dx + c * dy
-    if x <= 0.0:
-        return reverse_steer(follower, target, speed)
-    return speed, max(-1.0, min(1.0, speed * 2.0 * y / (x * x + y * y)))
+    d2 = x * x + y * y
+    if d2 < 1e-9:
+        return 0.0, 0.0, backing
+    if abs(x) > PATH_SIDE:
+        backing = x < 0.0
+    v = -speed if backing else speed
+    return v, max(-1.0, min(1.0, v * 2.0 * y / d2)), backing
 
 
 def drop_passed(points, follower, reach):
@@ -164,6 +170,8 @@ class GiveWay:
         self._aside = None         # the spot backed aside to in this episode (no trail)
         self._stuck_at = None      # (x, y, goal) where the leader was found stuck
         self._refuge = None        # this episode's way to a refuge, refuge first ([]: none)
+        self._backing = True       # the way to the refuge is being driven backwards
+        self.arrived = None        # when this episode reached its refuge
         self.watch_start = None    # when the latest episode ended: watching the leader go by
 
     def observe(self, now, follower, leader, goal):
@@ -208,6 +216,11 @@ class GiveWay:
             self._stuck_at = (leader.x, leader.y, self._goal)
             return stuck + ', %.2f m from the follower' % gap
         return None
+
+    @property
+    def travelling(self):
+        """On the way to a refuge (it needs no sight of the stuck leader meanwhile)."""
+        return self.active and bool(self._refuge) and self.arrived is None
 
     @property
     def stuck(self):
@@ -259,6 +272,7 @@ class GiveWay:
             self.active, self.reason, self.start = True, why, now
             self.backed, self._last_xy, self._off_since = 0.0, None, None
             self._aside, self.watch_start, self._refuge = None, None, None
+            self._backing, self.arrived = True, None
             self._find_refuge(follower, leader, free_space)
             how = 'backing along its own trail' if self.trail.points else 'backing aside'
             if self._refuge:
@@ -287,7 +301,12 @@ class GiveWay:
             return None, events
         if self._refuge:
             target = self._refuge_target(follower)
-            command = target and path_steer(follower, target, p.give_way_speed)
+            if target is None:
+                self.arrived = now if self.arrived is None else self.arrived
+                command = None
+            else:
+                *command, self._backing = path_steer(follower, target, p.give_way_speed,
+                                                     self._backing)
         else:
             target = self.trail.behind(follower.x, follower.y, LOOKAHEAD)
             if target is None:

@@ -247,8 +247,11 @@ class FollowerMachine(SearchModes):
             if not self._face_by(inputs, leader, p.face_tolerance):
                 self._out.append(Velocity(0.0, 0.0))
             return True
+        # on the way to a refuge from a stuck leader the follower drives its way: turns to
+        # keep the leader in view would undo its steering
         off = viewing.needs_turn(viewing.bearing_error(inputs.follower, leader), p.view_limit)
-        if (off or self._turning) and self._face_by(inputs, leader, p.view_limit):
+        if not self.give_way.travelling and (off or self._turning) and \
+                self._face_by(inputs, leader, p.view_limit):
             return True
         self._turning = False
         self._out.append(Velocity(command.linear, command.angular))
@@ -256,15 +259,20 @@ class FollowerMachine(SearchModes):
 
     def _end_give_way(self, inputs, age):
         """The marker lost while giving way: go on with the predicted leader for
-        predict_limit (lost_timeout for a stuck leader, which turns on the spot in its
-        recovery), then end the episode; then, while watching the leader go by, face
+        predict_limit, then end the episode (from a stuck leader, which turns on the spot in
+        its recovery: give_way_timeout on the way to the refuge, then lost_timeout after the
+        latest detection or the arrival there); then, while watching the leader go by, face
         where it drives on (the marker lost for at most give_way_watch). True meanwhile."""
         p, give_way = self.params, self.give_way
         if not give_way.active and not give_way.watching(inputs.now, age):
             return False
         if give_way.active:
-            limit = p.lost_timeout if give_way.stuck else p.predict_limit
-            if age is not None and age <= limit and inputs.follower is not None:
+            limit, lost = p.predict_limit, age
+            if give_way.stuck and age is not None:
+                limit = p.give_way_timeout if give_way.travelling else p.lost_timeout
+                if give_way.arrived is not None:
+                    lost = min(age, inputs.now - give_way.arrived)
+            if age is not None and lost <= limit and inputs.follower is not None:
                 return self._give_way(inputs, self.tracker.estimate(inputs.now))
             self._out.append(Note(give_way.end(inputs.now, 'marker lost for %.2f s'
                                                % (age or 0.0))))
