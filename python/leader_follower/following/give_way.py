@@ -24,8 +24,10 @@ the map; the laser's clearance that way checked), and stands there facing the le
 The episode ends when the leader has not been on the way for `hold` s (meanwhile the
 follower stands, facing it as it goes by), or after `timeout` s (then none starts for
 `timeout` s); the state machine ends it too when the marker has not been seen for
-predict_limit (lost_timeout for a stuck leader: turning on the spot in its move_base's
-recovery it shows its marker only now and then). After an episode the follower watches
+predict_limit (for a stuck leader, which turns on the spot in its move_base's recovery and
+shows its marker only now and then: not on the way to the refuge, where the follower does
+not turn to keep it in view, and lost_timeout after the latest sighting or the arrival
+there). After an episode the follower watches
 the leader go by for `watch` s: it keeps turning towards it, and while the marker is lost
 (a leader passing beside is too near and edge-on to be seen) towards where it drives on
 (extrapolate), for as long as the marker has been lost for at most `watch` s (past the
