@@ -153,18 +153,6 @@ def test_driving_it_turns_towards_a_near_leader_before_the_marker_leaves_the_ima
     assert not of(out, CancelGoal)                     # far: the goal turns it anyway
 
 
-def test_a_far_leader_lost_off_the_image_where_nothing_hides_it_is_turned_towards():
-    # seen 3 m away, 0.6 rad off the axis (it drove past the follower), then lost
-    run = Run()
-    run.step(1.0, Pose2D(3.0, 0.0, 0.0))
-    settle(run, 1.1, Pose2D(3.0 * math.cos(0.6), 3.0 * math.sin(0.6), 0.0), ticks=8)
-    out = []
-    for k in range(8):
-        out += run.step(2.0 + 0.1 * k, None)
-    assert run.machine.mode == DETECT_FOLLOW
-    assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
-
-
 def test_no_view_turn_towards_a_leader_a_wall_hides():
     cells = np.zeros((100, 100), dtype=int)
     cells[56:62, 60:66] = 100                          # a pillar between the two

@@ -6,8 +6,7 @@ detect_follow: every accepted detection feeds the tracker and the trail; the goa
   it. Too close: stand still, closer: back off, both turning to face the leader. Within
   following distance and standing:
   turn to face the leader. Driving, the leader more than view_limit off the camera's axis
-  and near (lost, at any distance, where the map does not hide it): stop and turn towards
-  it before the marker leaves the image. Marker lost: go
+  and near: stop and turn towards it before the marker leaves the image. Marker lost: go
   on towards the predicted leader for predict_limit, then along the trail, a lookahead at
   a time, to its end (where the leader was last seen, facing where it was heading); when
   the trail runs out, or after
@@ -385,11 +384,8 @@ class FollowerMachine(SearchModes):
         # prediction and the trail carry the follower through the short loss meanwhile
         paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
         # a leader behind a wall or a pillar on the map is not brought into view by turning:
-        # driving on along the trail, round what hides it, is; one lost where nothing hides
-        # it left the image (it drove past the follower): turning brings it back, at any
-        # distance
-        reach = gap <= p.view_turn_distance or not in_sight
-        if can_turn and reach and not self._hidden(follower, leader) and (
+        # driving on along the trail, round what hides it, is
+        if can_turn and gap <= p.view_turn_distance and not self._hidden(follower, leader) and (
                 self._turning or (not paused and viewing.needs_turn(error, p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
                 self._cancel(inputs.nav, 'turning towards the leader')
