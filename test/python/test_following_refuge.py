@@ -54,3 +54,14 @@ def test_the_leader_blocks_the_followers_way():
     assert not blocked.clear(2.45, 2.0, 0.0) and blocked.clear(2.6, 2.0, 0.05)
     assert space.free.sum() - blocked.free.sum() == np.count_nonzero(
         space.free & ~blocked.free)
+
+
+def test_a_refuge_behind_the_follower_is_preferred_to_one_past_the_leader():
+    # the follower in the west room, facing the leader further west; the nearest spots off
+    # the leader's way lie past the leader, in the west room's corners beyond it
+    space = two_rooms()
+    leader, follower = Pose2D(1.2, 2.0, 0.0), Pose2D(2.6, 2.0, math.pi)
+    path = refuge_path(space, follower, leader, (7.0, 2.0))
+    (x, y) = path[0]
+    assert (x - follower.x) * (leader.x - follower.x) <= 0.0     # not on the leader's side
+    assert abs(y - 2.0) >= OFF - 0.1

@@ -5,8 +5,8 @@ of the room the leader is in) needs the follower out of its way to its goal, not
 metres back along it: the leader mostly leaves a room the way it came, which is the way
 the follower came too, so backed along its own trail the follower stays on the leader's
 way. refuge_path finds, on the map, the nearest spot (by the follower's way there, which
-keeps round the leader) at least OFF from the leader's way to its goal, with
-REFUGE_CLEARANCE of free space round it.
+keeps round the leader; one on the leader's side counts PASS_PENALTY longer) at least OFF
+from the leader's way to its goal, with REFUGE_CLEARANCE of free space round it.
 """
 import cv2
 import numpy as np
@@ -19,6 +19,9 @@ OFF = 0.9
 LEADER_BLOCK = 0.6       # m round the leader that the follower's way keeps out of
 CLEARANCE = 0.25         # m from walls for the follower's way (its circumscribed radius)
 REFUGE_CLEARANCE = 0.35  # m of free map round the refuge
+# m added to a refuge on the leader's side of the follower: it is reached driving forward,
+# past the leader, with the camera off it, where one behind is reached backing, facing it
+PASS_PENALTY = 2.0
 REACH = 4.0              # m along the follower's way at most (30 s at 0.15 m/s: 4.5 m)
 
 
@@ -40,8 +43,12 @@ def refuge_path(free_space, follower, leader, goal):
         if field.inside(index):
             off_way[index] = 0
     off = cv2.distanceTransform(off_way, cv2.DIST_L2, 5) * field.cell
+    rows, cols = field.distance.shape
+    xs = field.origin[0] + (np.arange(cols) + 0.5) * field.cell - follower.x
+    ys = field.origin[1] + (np.arange(rows) + 0.5) * field.cell - follower.y
+    ahead = (xs[None, :] * (leader.x - follower.x) + ys[:, None] * (leader.y - follower.y)) > 0.0
     cost = np.where((off >= OFF) & (field.room >= REFUGE_CLEARANCE) &
-                    (field.distance <= REACH), field.distance, np.inf)
+                    (field.distance <= REACH), field.distance + PASS_PENALTY * ahead, np.inf)
     best = np.unravel_index(int(np.argmin(cost)), cost.shape)
     if not np.isfinite(cost[best]):
         return None
