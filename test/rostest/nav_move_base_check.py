@@ -225,7 +225,10 @@ class MoveBaseTest(unittest.TestCase):
         base = self.costmaps[0]
         count, local_count = len(self.updates), len(self.local_updates)
         rospy.ServiceProxy(NS + '/move_base/clear_costmaps', Empty)()
-        wait_for(lambda: len(self.updates) > count, 'an update after clear_costmaps')
+        # the first update may show the costmap cleared, as static as the first costmap:
+        # the next one has the laser's marks again
+        wait_for(lambda: len(self.updates) > count + 1,
+                 'two updates after clear_costmaps (cleared, then marked again)')
         # The robot stands still: its window stays put and gets updates too.
         wait_for(lambda: len(self.local_updates) > local_count, 'an update of the local window')
         window, update = self.local_costmaps[-1].info, self.local_updates[-1]
