@@ -430,3 +430,29 @@ def test_explore_goes_after_where_the_leader_should_be_on_its_way_to_its_goal():
     out = run.step(t + 30.0, goal=far)                # by now it should be arriving
     assert [n for n in of(out, Note) if 'should be arriving' in n.text]
     assert (of(out, SendGoal)[-1].pose.x, run.machine.mode) == (pytest.approx(7.2), EXPLORE)
+
+
+def test_explore_chases_the_long_way_round_a_loop_when_the_follower_stands_in_the_short_one():
+    cells = np.full((100, 100), 100, dtype=int)      # a 1 m wide square loop, |x|, |y| <= 4
+    cells[10:90, 10:90] = 0
+    cells[20:80, 20:80] = 100
+    west = parse_leader_goal(['west', [-3.5, 0.0, 0, 0, 0, 0, 1]])
+    run = Run()
+    run.free_space = FreeSpace(cells, 0.1, -5.0, -5.0)
+    run.follower = Pose2D(0.0, -3.5, 0.0)
+    t, out = 1.0, []
+    while t < 6.0:                     # seen driving east from x = 1 to x = 2, away from west
+        run.step(t, Pose2D(1.0 + 0.2 * (t - 1.0), -3.5, 0.0), goal=west)
+        t += 0.1
+    while run.machine.mode != EXPLORE and t < 20.0:     # lost 2 m off: on along the trail
+        t += 0.1
+        out = run.step(t, goal=west)
+    trail = of(out, SendGoal)[-1]
+    assert 'trail' in trail.reason
+    run.follower, run.nav = trail.pose, NAV_SUCCEEDED   # short of x = 2, in the short way
+    chase = of(run.step(t + 0.1, goal=west), SendGoal)[-1]
+    assert 'should be by now' in chase.reason
+    assert chase.pose.x > trail.pose.x and chase.pose.y < -3.0 and \
+        abs(chase.pose.yaw) < 0.3                          # east, facing east
+    later = of(run.step(t + 30.0, goal=west), SendGoal)[-1].pose
+    assert later.x > 3.0 and later.y > -3.0                 # up the east side

@@ -12,12 +12,13 @@ import cv2
 import numpy as np
 
 SNAP = 0.5   # m: a spot without clearance (beside a wall) starts from the nearest one this near
+CLEARANCE = 0.18   # m of free space round every spot of a way
 CROSS = np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]], dtype=np.uint8)
 SQUARE = np.ones((3, 3), dtype=np.uint8)
 
 
 class RouteField:
-    def __init__(self, free_space, goal, clearance=0.18, cell=0.1):
+    def __init__(self, free_space, goal, clearance=CLEARANCE, cell=0.1):
         """free_space: following.free_space.FreeSpace; goal: (x, y)."""
         res = free_space.resolution
         self.step = max(1, int(round(cell / res)))

@@ -5,6 +5,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
+from leader_follower.following import route as route_field
 from leader_follower.following.route import RouteField, point_along
 from leader_follower.following.types import (
     EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH, Note, Velocity)
@@ -22,6 +23,10 @@ WATCH_SPEED = 0.3     # rad/s: explore waiting where the leader will come looks 
 # at (at least CHASE_MIN_SPEED m/s): behind it the follower faces it, ahead it would not
 CHASE_SHARE = 0.8
 CHASE_MIN_SPEED = 0.1
+# m round the follower that the chased way keeps out of (with the way's own clearance, the
+# leader's centre 0.58 m from the follower's): the leader's move_base sees the follower on
+# its laser and plans round it, the long way when the follower stands in the short one
+FOLLOWER_BLOCK = 0.4
 
 
 class SearchModes:
@@ -281,7 +286,7 @@ class SearchModes:
             return None
         key = (route, seen.x, seen.y)
         if self._chase_key != key:   # one walk down the field per loss, not one per tick
-            points = route.route(seen.x, seen.y)
+            points = self._way_round(route, seen, inputs.follower, inputs.free_space)
             self._chase_key = key
             self._chase_way = points, sum(math.dist(a, b) for a, b in zip(points, points[1:]))
         points, total = self._chase_way
@@ -295,6 +300,18 @@ class SearchModes:
         if math.hypot(x - gx, y - gy) > 1e-3:
             heading = math.atan2(y - gy, x - gx)
         return geo.Pose2D(gx, gy, heading)
+
+    def _way_round(self, route, seen, follower, free_space):
+        """The leader's way from where it was last seen to its goal as points: the map's
+        shortest (route's), or, when that passes the follower, the shortest round it; the
+        map's when there is no way round."""
+        near = FOLLOWER_BLOCK + route_field.CLEARANCE
+        points = route.route(seen.x, seen.y)
+        if all(math.hypot(x - follower.x, y - follower.y) >= near for x, y in points):
+            return points
+        around = RouteField(free_space.without(follower.x, follower.y, FOLLOWER_BLOCK),
+                            self.last_room.pose[:2]).route(seen.x, seen.y)
+        return around or points
 
     def _chase(self, inputs, room):
         """One tick of explore after where the leader should be: the goal moved on as the
