@@ -7,6 +7,14 @@ import numpy as np
 OCCUPIED = 50   # a cell of this occupancy (percent) or more is an obstacle; -1 is unknown
 
 
+def centre_offsets(origin, cell, cols, rows, x, y):
+    """The offsets from (x, y) of the centres of the grid columns and rows `cols`, `rows`
+    (index arrays) of a grid of square cells of side `cell` whose corner is at origin
+    (x, y): the x offsets of the columns and the y offsets of the rows, as arrays."""
+    return (origin[0] + (np.asarray(cols) + 0.5) * cell - x,
+            origin[1] + (np.asarray(rows) + 0.5) * cell - y)
+
+
 class FreeSpace:
     def __init__(self, cells, resolution, origin_x, origin_y):
         """cells: (height, width) occupancy in percent, -1 unknown, row 0 at origin_y;
@@ -20,8 +28,8 @@ class FreeSpace:
         other = FreeSpace.__new__(FreeSpace)
         other.resolution, other.origin = self.resolution, self.origin
         height, width = self.free.shape
-        cols = self.origin[0] + (np.arange(width) + 0.5) * self.resolution - x
-        rows = self.origin[1] + (np.arange(height) + 0.5) * self.resolution - y
+        cols, rows = centre_offsets(self.origin, self.resolution, np.arange(width),
+                                    np.arange(height), x, y)
         other.free = self.free & (np.hypot(cols[None, :], rows[:, None]) > radius)
         return other
 
@@ -33,8 +41,8 @@ class FreeSpace:
         r0, r1 = math.floor((y - radius - oy) / res), math.floor((y + radius - oy) / res)
         if c0 < 0 or r0 < 0 or c1 >= width or r1 >= height:
             return False
-        cols = ox + (np.arange(c0, c1 + 1) + 0.5) * res - x
-        rows = oy + (np.arange(r0, r1 + 1) + 0.5) * res - y
+        cols, rows = centre_offsets(self.origin, res, np.arange(c0, c1 + 1),
+                                    np.arange(r0, r1 + 1), x, y)
         near = np.hypot(cols[None, :], rows[:, None]) <= radius + 0.5 * res
         near[math.floor((y - oy) / res) - r0, math.floor((x - ox) / res) - c0] = True
         return bool(np.all(self.free[r0:r1 + 1, c0:c1 + 1][near]))

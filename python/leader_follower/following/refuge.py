@@ -11,6 +11,7 @@ from the leader's way to its goal, with REFUGE_CLEARANCE of free space round it.
 import cv2
 import numpy as np
 
+from leader_follower.following.free_space import centre_offsets
 from leader_follower.following.route import RouteField
 
 # m from the leader's way: its planner keeps its centre 0.32 m from the follower's footprint
@@ -44,8 +45,8 @@ def refuge_path(free_space, follower, leader, goal):
             off_way[index] = 0
     off = cv2.distanceTransform(off_way, cv2.DIST_L2, 5) * field.cell
     rows, cols = field.distance.shape
-    xs = field.origin[0] + (np.arange(cols) + 0.5) * field.cell - follower.x
-    ys = field.origin[1] + (np.arange(rows) + 0.5) * field.cell - follower.y
+    xs, ys = centre_offsets(field.origin, field.cell, np.arange(cols), np.arange(rows),
+                            follower.x, follower.y)
     ahead = (xs[None, :] * (leader.x - follower.x) + ys[:, None] * (leader.y - follower.y)) > 0.0
     cost = np.where((off >= OFF) & (field.room >= REFUGE_CLEARANCE) &
                     (field.distance <= REACH), field.distance + PASS_PENALTY * ahead, np.inf)
