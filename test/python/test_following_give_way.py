@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from leader_follower.following.give_way import (
-    ASIDE_BACK, ASIDE_SIDE, GOAL_KEEP, REFUGE_REACHED, STUCK_LEFT, GiveWay, OwnTrail, aside_spot,
-    drop_passed, path_steer, reverse_steer)
-from leader_follower.following.refuge import OFF
+    ASIDE_BACK, ASIDE_SIDE, GOAL_KEEP, STUCK_LEFT, GiveWay, OwnTrail, aside_spot, drop_passed,
+    reverse_steer)
+from leader_follower.following.refuge import OFF, REACHED as REFUGE_REACHED, path_steer
 from leader_follower.following.free_space import FreeSpace as MapFreeSpace
 from leader_follower.following.machine import FollowerMachine
 from leader_follower.following.viewing import bearing_error

@@ -39,7 +39,7 @@ leader went by. Time comes in as an argument, so unit tests drive it with a fake
 import math
 from collections import deque, namedtuple
 
-from leader_follower.following.refuge import refuge_path
+from leader_follower.following.refuge import RefugeDrive, refuge_path
 
 GiveWayCommand = namedtuple('GiveWayCommand', 'linear angular')
 
@@ -52,9 +52,7 @@ ASIDE_BACK = 0.6      # m behind the follower, the spot it backs aside to withou
 ASIDE_SIDE = 0.4      # m off the leader's line (beyond where the follower is), that spot
 ASIDE_CLEARANCE = 0.25  # m of free map round that spot (the Waffle's circumscribed radius)
 ASIDE_REACHED = 0.15  # m, nearer than this the spot is reached
-REFUGE_REACHED = 0.25  # m, nearer than this the refuge is reached
 STUCK_LEFT = 0.6      # m from where it was found stuck: the leader has got going
-PATH_SIDE = 0.1       # m: a point this near the robot's side keeps it driving the way it went
 GOAL_KEEP = 0.9       # m, backing does not bring the follower nearer the leader's goal than this
 
 
@@ -107,22 +105,6 @@ def aside_spot(follower, leader, velocity, free_space=None):
     return None
 
 
-def path_steer(follower, target, speed, backing=True):
-    """(linear, angular, backing) along the arc through target that is tangent to the
-    robot's axis (pure pursuit): backing when target lies behind the robot, forward when
-    it lies ahead, the way it went (backing) when it lies within PATH_SIDE of its side."""
-    dx, dy = target[0] - follower.x, target[1] - follower.y
-    c, s = math.cos(follower.yaw), math.sin(follower.yaw)
-    x, y = c * dx + s * dy, -s * dx + c * dy
-    d2 = x * x + y * y
-    if d2 < 1e-9:
-        return 0.0, 0.0, backing
-    if abs(x) > PATH_SIDE:
-        backing = x < 0.0
-    v = -speed if backing else speed
-    return v, max(-1.0, min(1.0, v * 2.0 * y / d2)), backing
-
-
 def drop_passed(points, follower, reach):
     """Drop the crumbs of the leader's trail (a list, oldest first) up to the last one
     within reach of the follower, keeping the latest: laid as the leader went by beside
@@ -171,8 +153,7 @@ class GiveWay:
         self._history = deque()    # (t, x, y) of the leader, for stuck_time
         self._aside = None         # the spot backed aside to in this episode (no trail)
         self._stuck_at = None      # (x, y, goal) where the leader was found stuck
-        self._refuge = None        # this episode's way to a refuge, refuge first ([]: none)
-        self._backing = True       # the way to the refuge is being driven backwards
+        self._refuge = None        # this episode's RefugeDrive (False: there is none)
         self.arrived = None        # when this episode reached its refuge
         self.watch_start = None    # when the latest episode ended: watching the leader go by
 
@@ -274,15 +255,15 @@ class GiveWay:
             self.active, self.reason, self.start = True, why, now
             self.backed, self._last_xy, self._off_since = 0.0, None, None
             self._aside, self.watch_start, self._refuge = None, None, None
-            self._backing, self.arrived = True, None
+            self.arrived = None
             self._find_refuge(follower, leader, free_space)
             how = 'backing along its own trail' if self.trail.points else 'backing aside'
             if self._refuge:
-                how = 'to (%.2f, %.2f), off its way to its goal' % self._refuge[0]
+                how = 'to (%.2f, %.2f), off its way to its goal' % self._refuge.refuge
             events.append('giving way: %s: %s' % (why, how))
         elif self._refuge is None and self._find_refuge(follower, leader, free_space):
             events.append('giving way: %s: to (%.2f, %.2f), off its way to its goal'
-                          % ((why,) + self._refuge[0]))
+                          % ((why,) + self._refuge.refuge))
         if self._last_xy is not None:
             self.backed += math.dist(self._last_xy, (follower.x, follower.y))
         self._last_xy = (follower.x, follower.y)
@@ -302,13 +283,9 @@ class GiveWay:
                                    % p.give_way_timeout))
             return None, events
         if self._refuge:
-            target = self._refuge_target(follower)
-            if target is None:
+            command = self._refuge.command(follower, p.give_way_speed, LOOKAHEAD)
+            if command is None:
                 self.arrived = now if self.arrived is None else self.arrived
-                command = None
-            else:
-                *command, self._backing = path_steer(follower, target, p.give_way_speed,
-                                                     self._backing)
         else:
             target = self.trail.behind(follower.x, follower.y, LOOKAHEAD)
             if target is None:
@@ -337,18 +314,9 @@ class GiveWay:
         its way; True when there is one."""
         if self._stuck_at is None or free_space is None:
             return False
-        self._refuge = refuge_path(free_space, follower, leader, self._stuck_at[2][1][:2]) or []
+        way = refuge_path(free_space, follower, leader, self._stuck_at[2][1][:2])
+        self._refuge = RefugeDrive(way) if way else False
         return bool(self._refuge)
-
-    def _refuge_target(self, follower):
-        """The point of the way to the refuge to steer to (at least LOOKAHEAD away, or the
-        refuge itself), None once the refuge is reached."""
-        points, here = self._refuge, (follower.x, follower.y)
-        while len(points) > 1 and math.dist(points[-1], here) < LOOKAHEAD:
-            points.pop()
-        if math.dist(points[0], here) < REFUGE_REACHED:
-            return None
-        return points[-1]
 
     def _aside_target(self, follower, leader, velocity, free_space):
         """The spot to back aside to (chosen once an episode), None when there is none or
