@@ -198,7 +198,9 @@ def test_after_the_tour_a_reached_goal_short_of_the_leader_gives_way_to_the_line
     assert trail.y == pytest.approx(0.5, abs=0.05)     # on the trail, beside the line
     run.nav = NAV_SUCCEEDED                            # reached: still 1.3 m from the leader
     goal = of(run.step(2.2, Pose2D(1.3, 0.0, 0.0), ended=True), SendGoal)[-1].pose
-    assert (goal.x, goal.y) == pytest.approx((0.5, 0.0), abs=0.02)
+    p = run.machine.params                             # as near as a goal may be:
+    assert (goal.x, goal.y) == pytest.approx((1.3 - p.stop_distance - p.goal_displacement, 0.0),
+                                             abs=0.02)
 
 
 def test_short_loss_follows_the_prediction():
@@ -319,7 +321,19 @@ def test_after_the_tour_a_reached_goal_short_of_the_leader_is_sent_again():
     assert not of(settle(run, 2.0, Pose2D(3.15, 0.0, 0.0)), SendGoal)  # goal moved < 0.2 m
     run.machine.params.catch_up_distance = 1.0
     out = run.step(3.5, Pose2D(3.15, 0.0, 0.0), goal=END)
-    assert of(out, SendGoal)[0].pose.x == pytest.approx(2.35, abs=0.02) and not of(out, Exit)
+    p = run.machine.params
+    assert of(out, SendGoal)[0].pose.x == pytest.approx(
+        3.15 - p.stop_distance - p.goal_displacement, abs=0.02) and not of(out, Exit)
+
+
+def test_after_the_tour_a_goal_that_move_base_took_as_reached_short_is_followed_by_a_nearer():
+    run = Run(stop_distance=0.65, goal_displacement=0.1, catch_up_distance=0.9)  # as shipped
+    run.follower = Pose2D(0.0, 0.0, 0.0)
+    run.step(1.0, Pose2D(0.94, 0.0, 0.0), goal=END)
+    run.nav = NAV_SUCCEEDED          # the goal 0.8 m short, within 0.10 m: reached at once
+    goal = of(settle(run, 1.5, Pose2D(0.94, 0.0, 0.0), goal=END), SendGoal)[-1].pose
+    tolerance = 0.1                  # move_base's xy_goal_tolerance (config/navigation.yaml)
+    assert 0.94 - goal.x < run.machine.params.catch_up_distance - tolerance
 
 
 def test_mission_state_alone_also_ends():

@@ -401,10 +401,14 @@ class FollowerMachine(SearchModes):
         else:
             goal = self.trail.goal(follower, ahead, p.following_distance, p.lookahead)
         if ended and inputs.nav == NAV_SUCCEEDED and in_sight:
-            # after the tour a reached trail goal left the follower short of catch_up_distance
-            # (the trail winds there): sent again it would be reached again at once, for
-            # ever; the marker is in sight, so the line of sight to the standing leader is open
-            goal = geo.follow_goal(follower, leader, p.following_distance, 'line_of_sight')
+            # after the tour a reached goal left the follower short of catch_up_distance (the
+            # trail winds there, or move_base's xy_goal_tolerance ended the drive before
+            # it): sent again it would be reached again at once, for ever. The marker is in
+            # sight, so the line of sight to the standing leader is open; a goal on it as
+            # near as a goal may be (stop_distance + goal_displacement) takes the follower
+            # past catch_up_distance, where it stops
+            goal = geo.follow_goal(follower, leader, p.stop_distance + p.goal_displacement,
+                                   'line_of_sight')
         if goal is None or geo.distance(goal, follower) < p.goal_displacement:
             return
         if self.last_goal is not None and self.last_goal_time is not None:
