@@ -33,6 +33,8 @@ struct OmplPlanner::Ompl {
 namespace {
 
 constexpr int kRoadmapNeighbours = 10;
+constexpr double kDetour = 2.0;     // a roadmap way this many times the straight line: try A*
+constexpr double kPullReach = 4.0;  // m along the path that one pulled segment may span
 
 Point2D toPoint(const ob::State* state) {
   const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
@@ -222,6 +224,14 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
   // there before it): only the static map can put the start in an obstacle.
   if (costmap_.staticDistance(cx, cy) <= costmap_.inscribedRadius())
     return finish("start is in an obstacle");
+  // A hop within default_tolerance whose straight line keeps the circumscribed radius (the
+  // footprint touches nothing on it, however turned) is the plan: through cells with
+  // plan_clearance it would detour by up to twice default_tolerance.
+  if (std::hypot(goal.x - start.x, goal.y - start.y) <= params_.default_tolerance &&
+      segmentFree(start, goal, costmap_.circumscribedRadius(), true)) {
+    result.path = resamplePath({start, goal}, params_.path_resolution);
+    return finish("");
+  }
   Point2D start_c, goal_c;
   if (!connector(goal, params_.default_tolerance, &goal_c))
     return finish("no path: the goal is closer than " + std::to_string(clearance_) +
@@ -243,6 +253,23 @@ PlanResult OmplPlanner::plan(const Point2D& start, const Point2D& goal) {
     best = {start_c, goal_c};
   } else if (roadmapPath(start_c, goal_c, &best)) {
     result.from_roadmap = true;
+    // A roadmap with no milestone in a narrow aisle goes round the shelves, and so does
+    // RRT-Connect (where valid states are a cell or two wide, samples seldom land): on a
+    // way much longer than the straight line, A* on the grid tries too, and the cheaper
+    // way is kept.
+    if (pathLength(best) > kDetour * std::hypot(goal_c.x - start_c.x, goal_c.y - start_c.y)) {
+      const Path cells = GridPlanner(costmap_, clearance_).plan(start_c, goal_c);
+      if (cells.size() >= 2) {
+        Path other{start_c};
+        other.insert(other.end(), cells.begin() + 1, cells.end() - 1);
+        other.push_back(goal_c);
+        other = simplify(other);
+        if (pathCost(other) < pathCost(best)) {
+          best = std::move(other);
+          result.from_roadmap = false;
+        }
+      }
+    }
   } else {
     const std::vector<int>& live = components();
     result.blocked_by_laser = live[start_index] != live[goal_index];
@@ -271,9 +298,32 @@ Path OmplPlanner::simplify(const Path& path) {
   ompl_->simplifier->reduceVertices(geometric);
   ompl_->simplifier->shortcutPath(geometric);
   ompl_->simplifier->reduceVertices(geometric);
+  Path pulled;
+  for (const ob::State* s : geometric.getStates()) pulled.push_back(toPoint(s));
+  pulled = pullString(pulled);
+  geometric.clear();
+  for (const Point2D& p : pulled) {
+    state[0] = p.x, state[1] = p.y;
+    geometric.append(state.get());
+  }
   ompl_->simplifier->smoothBSpline(geometric, 3);
   Path out;
   for (const ob::State* s : geometric.getStates()) out.push_back(toPoint(s));
+  return out;
+}
+
+Path OmplPlanner::pullString(const Path& path) const {
+  // shortcutPath joins random points at most a third of the path apart: a roadmap path
+  // that leaves the start the wrong way round a milestone can keep the loop
+  const Path dense = resamplePath(path, params_.path_resolution);
+  const size_t window = static_cast<size_t>(kPullReach / params_.path_resolution);
+  Path out{dense.front()};
+  for (size_t i = 0; i + 1 < dense.size();) {
+    size_t j = std::min(dense.size() - 1, i + window);
+    while (j > i + 1 && !segmentFree(dense[i], dense[j], clearance_ - 1e-6)) --j;
+    out.push_back(dense[j]);
+    i = j;
+  }
   return out;
 }
 

@@ -110,6 +110,34 @@ TEST_F(SmallHouse, GoalsThatCannotBeServedSayWhy) {
   EXPECT_EQ(planner.plan({0.0, 0.0}, {-12.0, -12.0}).error, "goal is in unknown space");
 }
 
+// A bookstore aisle between shelves, its centre 0.35-0.40 m from them: valid states (0.32 m
+// of clearance) are a cell or two wide, where roadmap milestones and RRT samples seldom
+// land. Short ways along it, from spots nearer the shelves than plan_clearance, keep to it
+// whatever roadmap was drawn: no loop back round a milestone, no way round the shelf.
+TEST(BookstoreAisle, ShortWaysKeepToTheAisleWithAnyRoadmap) {
+  const Costmap costmap(loadOccupancyMap(std::string(LF_SOURCE_DIR) + "/maps/bookstore.yaml"), {});
+  struct Way {
+    Point2D start, goal;
+    double max_ratio;  // of the plan's length to the straight line's
+  };
+  const std::vector<Way> ways = {
+      {{-5.0, 3.86}, {-5.16, 3.7}, 1.05},   // a hop that keeps the circumscribed radius
+      {{1.96, -5.48}, {1.85, -5.13}, 1.9},  // round the shelf's corner, which the line cuts
+      {{1.93, -5.56}, {1.84, -5.2}, 1.4},
+      {{1.93, -5.56}, {1.87, -4.51}, 1.25}};
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    ompl::RNG::setSeed(seed);
+    OmplPlanner planner(costmap, {});
+    for (const Way& way : ways) {
+      const PlanResult r = planner.plan(way.start, way.goal);
+      ASSERT_TRUE(r.ok) << r.error;
+      const double straight = std::hypot(way.goal.x - way.start.x, way.goal.y - way.start.y);
+      EXPECT_LE(r.length, way.max_ratio * straight)
+          << "roadmap seed " << seed << ", from " << way.start.x << ", " << way.start.y;
+    }
+  }
+}
+
 TEST(ResamplePath, KeepsEndsAndSpacing) {
   const Path path = resamplePath({{0, 0}, {1, 0}, {1, 0.52}}, 0.1);
   EXPECT_NEAR(pathLength(path), 1.52, 1e-9);

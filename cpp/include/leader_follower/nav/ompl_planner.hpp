@@ -59,6 +59,9 @@ class OmplPlanner : public GlobalPlanner {
   bool roadmapPath(const Point2D& start, const Point2D& goal, Path* out);
   bool rrtPath(const Point2D& start, const Point2D& goal, Path* out);
   Path simplify(const Path& path);
+  // String pulling: from each kept point straight on to the farthest point (of the path at
+  // path_resolution, within 4 m along it) that a segment with plan_clearance reaches.
+  Path pullString(const Path& path) const;
 
   const Costmap& costmap_;
   PlannerParams params_;
