@@ -152,14 +152,3 @@ def test_with_a_wall_in_the_way_the_goal_stays_on_the_trail():
     goal = sent[-1]
     # along the trail: on its northbound leg at x = 2.5 or its westbound one at y = 3.2
     assert math.isclose(goal.x, 2.5, abs_tol=0.1) or math.isclose(goal.y, 3.2, abs_tol=0.1)
-
-
-def test_a_robots_disc_and_the_half_disc_behind_a_spot_are_made_not_free():
-    space = FreeSpace(np.zeros((40, 40), dtype=int), 0.1, 0.0, 0.0)    # 4 x 4 m, all free
-    disc = space.without(2.0, 2.0, 0.5)
-    assert not disc.clear(2.0, 2.0, 0.0) and not disc.clear(2.4, 2.0, 0.0)
-    assert disc.clear(2.6, 2.0, 0.0) and space.clear(2.0, 2.0, 0.0)   # the original kept
-    behind = space.without_behind(2.0, 2.0, 0.5 * math.pi, 1.5, 0.2)  # facing +y
-    assert behind.clear(2.0, 2.0, 0.0) and behind.clear(2.0, 1.85, 0.0)   # within the gap
-    assert not behind.clear(2.0, 1.5, 0.0) and not behind.clear(1.0, 1.5, 0.0)
-    assert behind.clear(1.0, 2.5, 0.0) and behind.clear(2.0, 0.3, 0.0)   # ahead; beyond 1.5 m

@@ -456,27 +456,3 @@ def test_explore_chases_the_long_way_round_a_loop_when_the_follower_stands_in_th
         abs(chase.pose.yaw) < 0.3                          # east, facing east
     later = of(run.step(t + 30.0, goal=west), SendGoal)[-1].pose
     assert later.x > 3.0 and later.y > -3.0                 # up the east side
-
-
-def test_the_chased_way_sets_off_where_the_leader_was_seen_driving():
-    cells = np.full((100, 100), 100, dtype=int)      # a 1 m wide square loop, |x|, |y| <= 4
-    cells[10:90, 10:90] = 0
-    cells[20:80, 20:80] = 100
-    loop = FreeSpace(cells, 0.1, -5.0, -5.0)
-    south = parse_leader_goal(['south', [0.0, -3.5, 0, 0, 0, 0, 1]])
-
-    def way_seen_driving(direction):
-        run = Run()
-        run.free_space, run.follower = loop, Pose2D(3.5, 3.5, 0.0)   # off every way
-        t = 1.0
-        while t < 6.0:                 # up (+1) or down (-1) the west side, at 0.2 m/s
-            run.step(t, Pose2D(-3.5, direction * 0.2 * (t - 3.5), 0.0), goal=south)
-            t += 0.1
-        machine = run.machine
-        route = machine._leader_route(loop)
-        return machine._leader_way(route, machine.last_leader, run.follower, loop)
-    down = way_seen_driving(-1.0)
-    assert down[5][1] < down[0][1] and math.dist(down[0], down[-1]) > 3.0   # the short way
-    up = way_seen_driving(1.0)
-    assert up[5][1] > up[0][1]                      # north, round the top and the east side
-    assert max(x for x, _ in up) > 3.0

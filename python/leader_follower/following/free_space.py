@@ -33,19 +33,6 @@ class FreeSpace:
         other.free = self.free & (np.hypot(cols[None, :], rows[:, None]) > radius)
         return other
 
-    def without_behind(self, x, y, heading, radius, gap):
-        """A copy in which the half disc of radius round (x, y) that lies more than gap
-        behind it (against heading, rad) is not free."""
-        other = FreeSpace.__new__(FreeSpace)
-        other.resolution, other.origin = self.resolution, self.origin
-        height, width = self.free.shape
-        cols, rows = centre_offsets(self.origin, self.resolution, np.arange(width),
-                                    np.arange(height), x, y)
-        along = cols[None, :] * math.cos(heading) + rows[:, None] * math.sin(heading)
-        behind = (np.hypot(cols[None, :], rows[:, None]) <= radius) & (along < -gap)
-        other.free = self.free & ~behind
-        return other
-
     def clear(self, x, y, radius):
         """True when every cell within radius of (x, y) is known and free (and in the map)."""
         res, (ox, oy) = self.resolution, self.origin

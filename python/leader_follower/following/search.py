@@ -27,14 +27,6 @@ CHASE_MIN_SPEED = 0.1
 # leader's centre 0.58 m from the follower's): the leader's move_base sees the follower on
 # its laser and plans round it, the long way when the follower stands in the short one
 FOLLOWER_BLOCK = 0.4
-# a leader last seen driving (at least HEADING_SPEED m/s) more than a right angle off the
-# map's way from there has taken another way (its move_base planned round the follower or
-# a laser obstacle): the chased way leaves the half disc of BEHIND_RADIUS behind it out,
-# BEHIND_GAP behind where it was seen, as wide as a corridor
-HEADING_SPEED = 0.1
-HEADING_LOOK = 0.4    # m along the map's way: the direction it sets off in (round a door jamb too)
-BEHIND_RADIUS = 1.5
-BEHIND_GAP = 0.2
 
 
 class SearchModes:
@@ -294,7 +286,7 @@ class SearchModes:
             return None
         key = (route, seen.x, seen.y)
         if self._chase_key != key:   # one walk down the field per loss, not one per tick
-            points = self._leader_way(route, seen, inputs.follower, inputs.free_space)
+            points = self._way_round(route, seen, inputs.follower, inputs.free_space)
             self._chase_key = key
             self._chase_way = points, sum(math.dist(a, b) for a, b in zip(points, points[1:]))
         points, total = self._chase_way
@@ -309,25 +301,17 @@ class SearchModes:
             heading = math.atan2(y - gy, x - gx)
         return geo.Pose2D(gx, gy, heading)
 
-    def _leader_way(self, route, seen, follower, free_space):
+    def _way_round(self, route, seen, follower, free_space):
         """The leader's way from where it was last seen to its goal as points: the map's
-        shortest (route's); or, when that passes the follower, the shortest round it; and
-        when the leader was seen driving off that way (more than a right angle), the
-        shortest that sets off where it drove. The map's when there is no other way."""
+        shortest (route's), or, when that passes the follower, the shortest round it; the
+        map's when there is no way round."""
+        near = FOLLOWER_BLOCK + route_field.CLEARANCE
         points = route.route(seen.x, seen.y)
-        space = free_space
-        if any(math.hypot(x - follower.x, y - follower.y) < FOLLOWER_BLOCK + route_field.CLEARANCE
-               for x, y in points):
-            space = space.without(follower.x, follower.y, FOLLOWER_BLOCK)
-        if self.tracker.speed() >= HEADING_SPEED and len(points) >= 2:
-            driven = self.tracker.heading()
-            (x, y), _ = point_along(points, HEADING_LOOK)
-            way = math.atan2(y - seen.y, x - seen.x)
-            if abs(normalize_angle(way - driven)) > 0.5 * math.pi:
-                space = space.without_behind(seen.x, seen.y, driven, BEHIND_RADIUS, BEHIND_GAP)
-        if space is free_space:
+        if all(math.hypot(x - follower.x, y - follower.y) >= near for x, y in points):
             return points
-        return RouteField(space, self.last_room.pose[:2]).route(seen.x, seen.y) or points
+        around = RouteField(free_space.without(follower.x, follower.y, FOLLOWER_BLOCK),
+                            self.last_room.pose[:2]).route(seen.x, seen.y)
+        return around or points
 
     def _chase(self, inputs, room):
         """One tick of explore after where the leader should be: the goal moved on as the
