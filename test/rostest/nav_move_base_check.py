@@ -262,8 +262,9 @@ class MoveBaseTest(unittest.TestCase):
                 data[start:start + update.width] = \
                     update.data[row * update.width:(row + 1) * update.width]
             applied += 1
+        # (the costmap of now may equal the first one: the laser marks again what
+        # clear_costmaps cleared; each update's cells are still written at its offset)
         self.assertGreater(applied, 0)
-        self.assertNotEqual(list(base.data), list(grid.data))
         self.assertEqual(data, list(grid.data))
 
 
