@@ -5,8 +5,7 @@ import math
 
 from leader_follower import goal_geometry as geo
 from leader_follower.following import viewing
-from leader_follower.following import route as route_field
-from leader_follower.following.route import RouteField, point_along
+from leader_follower.following.route import CLEARANCE, RouteField, point_along
 from leader_follower.following.types import (
     EXPLORE, NAV_ACTIVE, NAV_FAILED, NAV_IDLE, NAV_SUCCEEDED, ROTATE_SEARCH, Note, Velocity)
 from leader_follower.transforms import normalize_angle, yaw_of
@@ -305,7 +304,7 @@ class SearchModes:
         """The leader's way from where it was last seen to its goal as points: the map's
         shortest (route's), or, when that passes the follower, the shortest round it; the
         map's when there is no way round."""
-        near = FOLLOWER_BLOCK + route_field.CLEARANCE
+        near = FOLLOWER_BLOCK + CLEARANCE
         points = route.route(seen.x, seen.y)
         if all(math.hypot(x - follower.x, y - follower.y) >= near for x, y in points):
             return points
