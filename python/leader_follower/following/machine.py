@@ -148,12 +148,24 @@ class FollowerMachine(SearchModes):
         self.last_goal, self.last_goal_time = pose, now
 
     def _in_free_space(self, pose):
-        """A goal whose spot is not free on the map moves to the nearest free spot within
-        FREE_SHIFT (beside a pillar: moved towards the follower it could end at the
-        follower), else towards the follower until it is free (a bad estimate of the leader
-        put a crumb in a wall); as it is otherwise."""
+        """A goal with less than goal_clearance of free map round it moves to the nearest
+        spot within FREE_SHIFT that has it (beside a pillar the follower can then still turn
+        in place towards the leader); one not free on the map (SPOT_CLEARANCE) moves to the
+        nearest free spot within FREE_SHIFT (beside a pillar: moved towards the follower it
+        could end at the follower), else towards the follower until it is free (a bad
+        estimate of the leader put a crumb in a wall); as it is otherwise."""
         space, follower = self._free_space, self._follower
-        if space is None or follower is None or space.clear(pose.x, pose.y, SPOT_CLEARANCE):
+        if space is None or follower is None:
+            return pose
+        roomy = self.params.goal_clearance
+        if roomy > SPOT_CLEARANCE:
+            if space.clear(pose.x, pose.y, roomy):
+                return pose
+            near = space.nearest_clear(pose.x, pose.y, roomy, FREE_SHIFT,
+                                       (follower.x, follower.y))
+            if near is not None:
+                return pose._replace(x=near[0], y=near[1])
+        if space.clear(pose.x, pose.y, SPOT_CLEARANCE):
             return pose
         near = space.nearest_clear(pose.x, pose.y, SPOT_CLEARANCE, FREE_SHIFT,
                                    (follower.x, follower.y))
