@@ -373,6 +373,10 @@ class FollowerMachine(SearchModes):
         can_turn = self._can_turn(inputs, error)
         age = self.tracker.age(inputs.now)
         in_sight = age is not None and age <= p.freshness
+        # a predicted leader behind a wall or a pillar on the map is not brought into view by
+        # turning: driving on along the trail, round what hides it, is. A leader in sight is
+        # in the image, though the map's line to it grazes a pillar: a turn keeps it there
+        hidden = not in_sight and self._hidden(follower, leader)
         # where a leader in sight will be speed_lead from now: the follower sets off after
         # one that drives away before it is farther than following_distance, and a goal
         # that far ahead is not reached (and stopped at) again and again on the way
@@ -384,8 +388,7 @@ class FollowerMachine(SearchModes):
             # where the marker's top leaves the image: stop short of that
             near = gap < p.stop_distance + p.goal_displacement
             if inputs.nav != NAV_ACTIVE or near or (
-                    can_turn and viewing.needs_turn(error, p.view_limit) and
-                    not self._hidden(follower, leader)):
+                    can_turn and viewing.needs_turn(error, p.view_limit) and not hidden):
                 if inputs.nav == NAV_ACTIVE:
                     self._cancel(inputs.nav, 'near the leader (%.2f m): standing, facing it'
                                  % gap if near else 'turning towards the leader near the goal')
@@ -395,9 +398,7 @@ class FollowerMachine(SearchModes):
         # undoing each other (round a corner the two point different ways): the tracker's
         # prediction and the trail carry the follower through the short loss meanwhile
         paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
-        # a leader behind a wall or a pillar on the map is not brought into view by turning:
-        # driving on along the trail, round what hides it, is
-        if can_turn and gap <= p.view_turn_distance and not self._hidden(follower, leader) and (
+        if can_turn and gap <= p.view_turn_distance and not hidden and (
                 self._turning or (not paused and viewing.needs_turn(error, p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
                 self._cancel(inputs.nav, 'turning towards the leader')
