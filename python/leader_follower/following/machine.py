@@ -158,19 +158,13 @@ class FollowerMachine(SearchModes):
         if space is None or follower is None:
             return pose
         roomy = self.params.goal_clearance
-        if roomy > SPOT_CLEARANCE:
-            if space.clear(pose.x, pose.y, roomy):
+        for radius in ([roomy] if roomy > SPOT_CLEARANCE else []) + [SPOT_CLEARANCE]:
+            if space.clear(pose.x, pose.y, radius):
                 return pose
-            near = space.nearest_clear(pose.x, pose.y, roomy, FREE_SHIFT,
+            near = space.nearest_clear(pose.x, pose.y, radius, FREE_SHIFT,
                                        (follower.x, follower.y))
             if near is not None:
                 return pose._replace(x=near[0], y=near[1])
-        if space.clear(pose.x, pose.y, SPOT_CLEARANCE):
-            return pose
-        near = space.nearest_clear(pose.x, pose.y, SPOT_CLEARANCE, FREE_SHIFT,
-                                   (follower.x, follower.y))
-        if near is not None:
-            return pose._replace(x=near[0], y=near[1])
         gap = geo.distance(pose, follower)
         for k in range(1, int(gap / FREE_STEP) + 1):
             t = k * FREE_STEP / gap
