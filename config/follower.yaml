@@ -24,8 +24,6 @@ trail_shortcut: 0.9          # and crumbs this close whose way along the trail i
 lookahead: 2.0               # the goal at most this far along the trail from the follower
 line_of_sight_clearance: 0.25  # marker in sight and the straight way to the goal this clear on
                              #   the map: the goal on the line of sight, not the trail; 0: off
-goal_clearance: 0.4          # (m) a goal moves (at most 0.3 m) to a spot with this much free map
-                             #   round it: room to turn in place towards the leader there
 speed_lead: 0.75             # (s) a leader in sight: the goal is following_distance short of
                              #   where it will be this long from now (and the trail's goal
                              #   this x its speed closer, at least stop_distance + displacement)

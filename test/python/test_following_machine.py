@@ -153,35 +153,20 @@ def test_driving_it_turns_towards_a_near_leader_before_the_marker_leaves_the_ima
     assert not of(out, CancelGoal)                     # far: the goal turns it anyway
 
 
-def test_a_view_turn_towards_a_leader_in_sight_though_the_maps_line_to_it_is_hidden():
+def test_no_view_turn_towards_a_leader_a_wall_hides():
     cells = np.zeros((100, 100), dtype=int)
-    cells[56:62, 60:66] = 100                          # a pillar on the line between the two
+    cells[56:62, 60:66] = 100                          # a pillar between the two
     run = Run()
     space = FreeSpace(cells, 0.05, -2.5, -2.5)
     run.free_space = space
     run.step(1.0, Pose2D(1.5, 0.0, 0.0))
     leader = Pose2D(1.5 * math.cos(0.6), 1.5 * math.sin(0.6), 0.0)
     assert not space.sight(0.0, 0.0, leader.x, leader.y, 0.2)
-    out = settle(run, 1.1, leader, ticks=8)              # seen: it is in the image
+    out = settle(run, 1.1, leader, ticks=8)
+    assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]
+    run.free_space = FreeSpace(np.zeros((100, 100), dtype=int), 0.05, -2.5, -2.5)
+    out = settle(run, 2.0, leader, ticks=3)
     assert of(out, CancelGoal) and [v for v in of(out, Velocity) if v.angular > 0]
-
-
-def test_no_view_turn_towards_a_predicted_leader_the_map_hides():
-    cells = np.zeros((100, 100), dtype=int)
-    cells[55:60, 60:65] = 100                          # a pillar at (0.6, 0.4)
-    turns = {}
-    for hidden in (True, False):
-        run = Run()
-        if hidden:
-            run.free_space = FreeSpace(cells, 0.05, -2.5, -2.5)
-        out = []
-        for k in range(9):                             # seen driving north from (1, 0)
-            out += run.step(1.0 + 0.1 * k, Pose2D(1.0, 0.03 * k, math.pi / 2))
-        assert not [v for v in of(out, Velocity) if v.angular]
-        for k in range(1, 13):                         # lost: predicted on behind the pillar
-            out += run.step(1.8 + 0.1 * k)
-        turns[hidden] = [v for v in of(out, Velocity) if v.angular > 0]
-    assert turns[False] and not turns[True]
 
 
 def test_no_view_turn_within_view_turn_pause():
@@ -444,25 +429,3 @@ def test_a_view_turn_goes_by_the_swept_room_on_the_leaders_side():
     run.turn_clearance, run.turn_room = 0.2, (0.2, math.pi)
     out = settle(run, 1.1, leader, ticks=20)
     assert not of(out, CancelGoal) and not [v for v in of(out, Velocity) if v.angular]
-
-
-def test_a_goal_beside_a_pillar_moves_out_to_room_to_turn_in_place():
-    cells = np.zeros((100, 100), dtype=int)
-    ys, xs = np.mgrid[0:100, 0:100]
-    cells[np.hypot(-2.475 + 0.05 * xs - 1.0, -2.475 + 0.05 * ys - 0.5) <= 0.2] = 100
-    space = FreeSpace(cells, 0.05, -2.5, -2.5)  # a pillar of radius 0.2 m at (1, 0.5)
-    goals = {}
-    for clearance in (0.0, 0.4):
-        run = Run(goal_clearance=clearance)
-        run.free_space = space
-        out = []
-        for k in range(40):                        # east along y = 0, 0.3 m off the pillar
-            out += run.step(1.0 + 0.1 * k, Pose2D(1.6 + 0.02 * k, 0.0, 0.0))
-        goals[clearance] = [g.pose for g in of(out, SendGoal)]
-    beside = [g for g in goals[0.0] if abs(g.x - 1.0) < 0.1]
-    assert beside and all(g.y == pytest.approx(0.0, abs=1e-9) for g in beside)
-    near = [g for g in goals[0.4] if abs(g.x - 1.0) < 0.25]
-    assert near
-    for g in near:
-        assert math.hypot(g.x - 1.0, g.y - 0.5) - 0.2 >= 0.4 - 0.05   # 5 cm cells
-        assert math.hypot(g.x - 1.0, g.y - 0.5) - 0.2 <= 0.4 + 0.05   # moved no farther

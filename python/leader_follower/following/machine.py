@@ -148,23 +148,17 @@ class FollowerMachine(SearchModes):
         self.last_goal, self.last_goal_time = pose, now
 
     def _in_free_space(self, pose):
-        """A goal with less than goal_clearance of free map round it moves to the nearest
-        spot within FREE_SHIFT that has it (beside a pillar the follower can then still turn
-        in place towards the leader); one not free on the map (SPOT_CLEARANCE) moves to the
-        nearest free spot within FREE_SHIFT (beside a pillar: moved towards the follower it
-        could end at the follower), else towards the follower until it is free (a bad
-        estimate of the leader put a crumb in a wall); as it is otherwise."""
+        """A goal whose spot is not free on the map moves to the nearest free spot within
+        FREE_SHIFT (beside a pillar: moved towards the follower it could end at the
+        follower), else towards the follower until it is free (a bad estimate of the leader
+        put a crumb in a wall); as it is otherwise."""
         space, follower = self._free_space, self._follower
-        if space is None or follower is None:
+        if space is None or follower is None or space.clear(pose.x, pose.y, SPOT_CLEARANCE):
             return pose
-        roomy = self.params.goal_clearance
-        for radius in ([roomy] if roomy > SPOT_CLEARANCE else []) + [SPOT_CLEARANCE]:
-            if space.clear(pose.x, pose.y, radius):
-                return pose
-            near = space.nearest_clear(pose.x, pose.y, radius, FREE_SHIFT,
-                                       (follower.x, follower.y))
-            if near is not None:
-                return pose._replace(x=near[0], y=near[1])
+        near = space.nearest_clear(pose.x, pose.y, SPOT_CLEARANCE, FREE_SHIFT,
+                                   (follower.x, follower.y))
+        if near is not None:
+            return pose._replace(x=near[0], y=near[1])
         gap = geo.distance(pose, follower)
         for k in range(1, int(gap / FREE_STEP) + 1):
             t = k * FREE_STEP / gap
@@ -367,10 +361,6 @@ class FollowerMachine(SearchModes):
         can_turn = self._can_turn(inputs, error)
         age = self.tracker.age(inputs.now)
         in_sight = age is not None and age <= p.freshness
-        # a predicted leader behind a wall or a pillar on the map is not brought into view by
-        # turning: driving on along the trail, round what hides it, is. A leader in sight is
-        # in the image, though the map's line to it grazes a pillar: a turn keeps it there
-        hidden = not in_sight and self._hidden(follower, leader)
         # where a leader in sight will be speed_lead from now: the follower sets off after
         # one that drives away before it is farther than following_distance, and a goal
         # that far ahead is not reached (and stopped at) again and again on the way
@@ -382,7 +372,8 @@ class FollowerMachine(SearchModes):
             # where the marker's top leaves the image: stop short of that
             near = gap < p.stop_distance + p.goal_displacement
             if inputs.nav != NAV_ACTIVE or near or (
-                    can_turn and viewing.needs_turn(error, p.view_limit) and not hidden):
+                    can_turn and viewing.needs_turn(error, p.view_limit) and
+                    not self._hidden(follower, leader)):
                 if inputs.nav == NAV_ACTIVE:
                     self._cancel(inputs.nav, 'near the leader (%.2f m): standing, facing it'
                                  % gap if near else 'turning towards the leader near the goal')
@@ -392,7 +383,9 @@ class FollowerMachine(SearchModes):
         # undoing each other (round a corner the two point different ways): the tracker's
         # prediction and the trail carry the follower through the short loss meanwhile
         paused = self._turn_end is not None and inputs.now - self._turn_end < p.view_turn_pause
-        if can_turn and gap <= p.view_turn_distance and not hidden and (
+        # a leader behind a wall or a pillar on the map is not brought into view by turning:
+        # driving on along the trail, round what hides it, is
+        if can_turn and gap <= p.view_turn_distance and not self._hidden(follower, leader) and (
                 self._turning or (not paused and viewing.needs_turn(error, p.view_limit))):
             if self.last_goal is not None or inputs.nav == NAV_ACTIVE:
                 self._cancel(inputs.nav, 'turning towards the leader')

@@ -43,9 +43,6 @@ class FollowerParams:
     line_of_sight_clearance: float = 0.25  # m: marker in sight and the straight way to the
     #                                     goal this clear on the map: the goal on the line of
     #                                     sight, not along the trail; 0: the trail always
-    goal_clearance: float = 0.4         # m of free map round a goal when a spot that has it
-    #                                     lies within FREE_SHIFT (room to turn in place
-    #                                     towards the leader there); 0: SPOT_CLEARANCE only
     speed_lead: float = 1.5             # s: a moving leader's goal is this x its speed closer
     view_limit: float = 0.45            # rad off the camera axis: turn towards the leader
     view_turn_distance: float = 1.6     # m, such turns only when the leader is this close
